@@ -66,15 +66,22 @@ if(COSIM_BUILD_TESTS AND TARGET cosim_grid AND TARGET cosim)
   endfunction()
   # Sphere grid study at Re = 100 (Johnson & Patel 1999: C_D 1.087, L_s 0.88 D);
   # the acceptance (2%, 5%) applies to the finest grid, the others report.
-  cosim_fluid_validation(validation_sphere_re100_64x56 ${_cfg}/sphere_re100.json
-                         "fluid.grid.cells_around=64;fluid.grid.cells_out=56" "1;1")
-  cosim_fluid_validation(validation_sphere_re100_96x80 ${_cfg}/sphere_re100.json "" "1;1")
-  cosim_fluid_validation(validation_sphere_re100_144x120 ${_cfg}/sphere_re100.json
-                         "fluid.grid.cells_around=144;fluid.grid.cells_out=120"
+  # The three grids are geometrically similar, ratio 1.5 in both directions: the
+  # first cell scales with the grid (q_coarse = q_medium^1.5, q_fine = q_medium^(2/3)
+  # for the geometric stretching out to the same 25 m far field).
+  set(_coarse "fluid.grid.cells_around=64;fluid.grid.cells_out=56;fluid.grid.first_cell_m=0.012193")
+  set(_fine "fluid.grid.cells_around=144;fluid.grid.cells_out=126;fluid.grid.first_cell_m=0.0052774")
+  cosim_fluid_validation(validation_sphere_re100_64x56 ${_cfg}/sphere_re100.json "${_coarse}" "1;1")
+  cosim_fluid_validation(validation_sphere_re100_96x84 ${_cfg}/sphere_re100.json "" "1;1")
+  cosim_fluid_validation(validation_sphere_re100_144x126 ${_cfg}/sphere_re100.json "${_fine}"
                          "1;1;--check-cd;1.087;0.02;--check-ls;0.88;0.05")
-  # Re = 20, 50: reported against the Clift-Grace-Weber correlation (no acceptance in the issue).
-  cosim_fluid_validation(validation_sphere_re20 ${_cfg}/sphere_re20.json "" "1;1")
-  cosim_fluid_validation(validation_sphere_re50 ${_cfg}/sphere_re50.json "" "1;1")
+  # Re = 20, 50 on the same three grids: reported against the Clift-Grace-Weber
+  # correlation and Johnson & Patel's wake length (no acceptance in the issue).
+  foreach(_re 20 50)
+    cosim_fluid_validation(validation_sphere_re${_re}_64x56 ${_cfg}/sphere_re${_re}.json "${_coarse}" "1;1")
+    cosim_fluid_validation(validation_sphere_re${_re}_96x84 ${_cfg}/sphere_re${_re}.json "" "1;1")
+    cosim_fluid_validation(validation_sphere_re${_re}_144x126 ${_cfg}/sphere_re${_re}.json "${_fine}" "1;1")
+  endforeach()
   # Disk added mass: mean drag over 0.02-0.1 s within 10% of (8/3) rho a^3 * 1 m/s^2.
   cosim_fluid_validation(validation_disk_added_mass ${_cfg}/disk_added_mass.json ""
                          "1;2;--check-mean-drag;0.02;0.1;2.6667;0.10")
