@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <vector>
 
 using namespace cosim;
 
@@ -45,6 +46,9 @@ int main(int argc, char** argv) {
     bc[flow::Side::North].kind = flow::BoundaryKind::FarField;
     std::fill(bc[flow::Side::South].v.begin(), bc[flow::Side::South].v.end(), descent);
     int nc = solver.mesh().cells();
+    // As the fluid executable starts: the flow at rest, projected onto the moving
+    // wall (the potential flow of the impulsive start), not an impulsive first step.
+    solver.initialise(std::vector<double>(nc, 0.0), std::vector<double>(nc, 0.0), 0.0);
     if (verbose) {  // worst non-orthogonality: angle between S and the centre-to-centre vector
       const auto& m = solver.mesh();
       double worst = 0;

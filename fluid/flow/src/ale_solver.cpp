@@ -92,12 +92,13 @@ void AleFlowSolver::pressure_gradient() {
 StepReport AleFlowSolver::advance(double dt) {
   if (!(dt > 0) || !std::isfinite(dt)) throw std::invalid_argument("AleFlowSolver::advance: dt must be positive");
   const int nc = mesh_.cells(), nf = mesh_.faces();
-  const std::vector<double> v_old = mesh_.volume;
+  v_old_ = mesh_.volume;
+  const std::vector<double>& v_old = v_old_;
   if (moved_) {
     grid_flux_ = swept_face_volumes(grid_, next_, geometry_);
     for (double& g : grid_flux_) g /= dt;
     grid_ = next_;
-    mesh_ = build_mesh(grid_, geometry_);
+    update_mesh(grid_, mesh_);
     operator_current_ = false;
     moved_ = false;
   } else {
@@ -142,7 +143,7 @@ StepReport AleFlowSolver::advance(double dt) {
     if (bc_[side].kind != BoundaryKind::FarField) continue;
     for (int k = 0; k < m.side_faces(side); ++k) {
       int f = m.boundary_face(side, k), c = m.inner_cell(f);
-      double a = std::hypot(m.sx[f], m.sy[f]);
+      double a = m.area[f];
       sum += a * p_[c], area += a;
     }
   }
@@ -160,7 +161,7 @@ double AleFlowSolver::stable_dt(double cfl, double extra_speed) const {
   std::vector<double> rate(m.cells(), 0.0);
   const double nu = props_.kinematic_viscosity;
   for (int f = 0; f < m.faces(); ++f) {
-    double r = 0.5 * (std::abs(flux_[f] - grid_flux_[f]) + extra_speed * std::hypot(m.sx[f], m.sy[f])) +
+    double r = 0.5 * (std::abs(flux_[f] - grid_flux_[f]) + extra_speed * m.area[f]) +
                nu * m.normal_coeff[f];
     if (m.minus[f] >= 0) rate[m.minus[f]] += r;
     if (m.plus[f] >= 0) rate[m.plus[f]] += r;

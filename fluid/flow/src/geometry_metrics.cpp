@@ -1,6 +1,7 @@
 // Cell volumes, centroids and face area vectors per radian (Pappus), see fv_mesh.hpp.
 #include "cosim/flow/fv_mesh.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -43,16 +44,38 @@ int FvMesh::boundary_face(Side s, int k) const {
 FvMesh build_mesh(const StructuredGrid& g, Geometry geometry) {
   FvMesh m;
   m.ni = g.ni, m.nj = g.nj, m.geometry = geometry;
-  const bool axi = geometry == Geometry::Axisymmetric;
+  const int nf = m.faces();
+  m.minus.assign(nf, -1), m.plus.assign(nf, -1);
+  for (int i = 0; i <= g.ni; ++i)
+    for (int j = 0; j < g.nj; ++j) {
+      int f = m.xi_face(i, j);
+      if (i > 0) m.minus[f] = m.cell(i - 1, j);
+      if (i < g.ni) m.plus[f] = m.cell(i, j);
+    }
+  for (int i = 0; i < g.ni; ++i)
+    for (int j = 0; j <= g.nj; ++j) {
+      int f = m.eta_face(i, j);
+      if (j > 0) m.minus[f] = m.cell(i, j - 1);
+      if (j < g.nj) m.plus[f] = m.cell(i, j);
+    }
+  update_mesh(g, m);
+  return m;
+}
+
+void update_mesh(const StructuredGrid& g, FvMesh& m) {
+  if (g.ni != m.ni || g.nj != m.nj) throw std::invalid_argument("update_mesh: grid size differs from the mesh");
+  const bool axi = m.geometry == Geometry::Axisymmetric;
   const int nc = m.cells(), nf = m.faces();
-  m.volume.assign(nc, 0), m.xc.assign(nc, 0), m.yc.assign(nc, 0), m.wedge.assign(nc, 0);
+  m.volume.resize(nc), m.xc.resize(nc), m.yc.resize(nc), m.wedge.assign(nc, 0.0);
   for (int i = 0; i < g.ni; ++i)
     for (int j = 0; j < g.nj; ++j) {
       double x[4] = {g.X(i, j), g.X(i + 1, j), g.X(i + 1, j + 1), g.X(i, j + 1)};
       double y[4] = {g.Y(i, j), g.Y(i + 1, j), g.Y(i + 1, j + 1), g.Y(i, j + 1)};
+      // Green's theorem edge by edge, as polygon_volume: the axial first moment
+      // is the axisymmetric volume per radian, so both agree to the last bit.
       double area = 0, mx = 0, my = 0;
       for (int k = 0; k < 4; ++k) {
-        int l = (k + 1) % 4;
+        int l = k == 3 ? 0 : k + 1;
         double cross = x[k] * y[l] - x[l] * y[k];
         area += cross / 2, mx += (x[k] + x[l]) * cross / 6, my += (y[k] + y[l]) * cross / 6;
       }
@@ -61,10 +84,10 @@ FvMesh build_mesh(const StructuredGrid& g, Geometry geometry) {
         throw std::runtime_error("fluid mesh: cell (" + std::to_string(i) + ", " + std::to_string(j) +
                                  ") has non-positive area " + std::to_string(area) + " m^2 (folded grid)");
       m.xc[c] = mx / area, m.yc[c] = my / area;
-      m.volume[c] = polygon_volume(x, y, 4, geometry);
+      m.volume[c] = axi ? mx : area;
     }
-  m.sx.assign(nf, 0), m.sy.assign(nf, 0), m.fx.assign(nf, 0), m.fy.assign(nf, 0);
-  m.minus.assign(nf, -1), m.plus.assign(nf, -1), m.plus_weight.assign(nf, 0), m.normal_coeff.assign(nf, 0);
+  m.sx.resize(nf), m.sy.resize(nf), m.fx.resize(nf), m.fy.resize(nf), m.area.resize(nf);
+  m.plus_weight.assign(nf, 0.0), m.normal_coeff.resize(nf);
   auto set_face = [&](int f, double xa, double ya, double xb, double yb, bool xi_face) {
     double dx = xb - xa, dy = yb - ya, rm = 0.5 * (xa + xb);
     double scale = axi ? rm : 1.0;
@@ -74,22 +97,14 @@ FvMesh build_mesh(const StructuredGrid& g, Geometry geometry) {
     m.fx[f] = 0.5 * (xa + xb), m.fy[f] = 0.5 * (ya + yb);
   };
   for (int i = 0; i <= g.ni; ++i)
-    for (int j = 0; j < g.nj; ++j) {
-      int f = m.xi_face(i, j);
-      set_face(f, g.X(i, j), g.Y(i, j), g.X(i, j + 1), g.Y(i, j + 1), true);
-      if (i > 0) m.minus[f] = m.cell(i - 1, j);
-      if (i < g.ni) m.plus[f] = m.cell(i, j);
-    }
+    for (int j = 0; j < g.nj; ++j) set_face(m.xi_face(i, j), g.X(i, j), g.Y(i, j), g.X(i, j + 1), g.Y(i, j + 1), true);
   for (int i = 0; i < g.ni; ++i)
-    for (int j = 0; j <= g.nj; ++j) {
-      int f = m.eta_face(i, j);
-      set_face(f, g.X(i, j), g.Y(i, j), g.X(i + 1, j), g.Y(i + 1, j), false);
-      if (j > 0) m.minus[f] = m.cell(i, j - 1);
-      if (j < g.nj) m.plus[f] = m.cell(i, j);
-    }
+    for (int j = 0; j <= g.nj; ++j)
+      set_face(m.eta_face(i, j), g.X(i, j), g.Y(i, j), g.X(i + 1, j), g.Y(i + 1, j), false);
   for (int f = 0; f < nf; ++f) {
     int a = m.minus[f], b = m.plus[f];
     double s2 = m.sx[f] * m.sx[f] + m.sy[f] * m.sy[f];
+    m.area[f] = std::sqrt(s2);
     if (a >= 0) m.wedge[a] += m.sx[f];
     if (b >= 0) m.wedge[b] -= m.sx[f];
     if (a >= 0 && b >= 0) {
@@ -106,7 +121,6 @@ FvMesh build_mesh(const StructuredGrid& g, Geometry geometry) {
     }
   }
   if (!axi) std::fill(m.wedge.begin(), m.wedge.end(), 0.0);  // exactly zero, not round-off
-  return m;
 }
 
 }  // namespace cosim::flow

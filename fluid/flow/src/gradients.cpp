@@ -27,26 +27,26 @@ void gauss_gradient(const FvMesh& m, const std::vector<double>& phi, const std::
 
 void limit_gradient(const FvMesh& m, const std::vector<double>& phi, const std::vector<double>& fv,
                     std::vector<double>& gx, std::vector<double>& gy) {
-  const int nc = m.cells();
-  for (int c = 0; c < nc; ++c) {
-    int faces[4];
-    m.cell_faces(c, faces);
-    double lo = phi[c], hi = phi[c];
-    for (int f : faces) {
-      int other = m.minus[f] == c ? m.plus[f] : m.minus[f];
-      double q = other >= 0 ? phi[other] : fv[f];
-      lo = std::min(lo, q), hi = std::max(hi, q);
+  const int ni = m.ni, nj = m.nj;
+  for (int i = 0; i < ni; ++i)
+    for (int j = 0; j < nj; ++j) {
+      const int c = m.cell(i, j);
+      const int faces[4] = {m.xi_face(i, j), m.xi_face(i + 1, j), m.eta_face(i, j), m.eta_face(i, j + 1)};
+      // Neighbour values W, E, S, N; on the boundary the face value.
+      const double q[4] = {i > 0 ? phi[c - nj] : fv[faces[0]], i < ni - 1 ? phi[c + nj] : fv[faces[1]],
+                           j > 0 ? phi[c - 1] : fv[faces[2]], j < nj - 1 ? phi[c + 1] : fv[faces[3]]};
+      double lo = phi[c], hi = phi[c];
+      for (double v : q) lo = std::min(lo, v), hi = std::max(hi, v);
+      double psi = 1.0;
+      for (int f : faces) {
+        double delta = gx[c] * (m.fx[f] - m.xc[c]) + gy[c] * (m.fy[f] - m.yc[c]);
+        if (delta > 0)
+          psi = std::min(psi, (hi - phi[c]) / delta);
+        else if (delta < 0)
+          psi = std::min(psi, (lo - phi[c]) / delta);
+      }
+      gx[c] *= psi, gy[c] *= psi;
     }
-    double psi = 1.0;
-    for (int f : faces) {
-      double delta = gx[c] * (m.fx[f] - m.xc[c]) + gy[c] * (m.fy[f] - m.yc[c]);
-      if (delta > 0)
-        psi = std::min(psi, (hi - phi[c]) / delta);
-      else if (delta < 0)
-        psi = std::min(psi, (lo - phi[c]) / delta);
-    }
-    gx[c] *= psi, gy[c] *= psi;
-  }
 }
 
 }  // namespace cosim::flow

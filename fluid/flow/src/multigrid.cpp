@@ -52,10 +52,9 @@ void Multigrid::build_hierarchy() {
     levels_.push_back(std::move(C));
   }
   for (Level& L : levels_) {
-    int n = L.ni * L.nj, m = std::max(L.ni, L.nj);
+    int n = L.ni * L.nj;
     L.x.assign(n, 0), L.b.assign(n, 0), L.r.assign(n, 0);
-    L.lower.assign(m, 0), L.upper.assign(m, 0), L.rhs.assign(m, 0), L.scratch.assign(m, 0);
-    L.line_diag.assign(m, 0);
+    factor_lines(L);
   }
   const Level& C = levels_.back();
   const int n = C.ni * C.nj;
@@ -88,51 +87,85 @@ void Multigrid::apply(int level, const std::vector<double>& x, std::vector<doubl
     }
 }
 
-// Thomas algorithm on the tridiagonal system diag, -lower, -upper.
-static void tridiagonal(int n, const double* diag, const double* lower, const double* upper, double* rhs,
-                        double* scratch) {
+// Thomas factors of the line systems diag x_k - lower_k x_(k-1) - upper_k x_(k+1):
+// the operator is fixed for a whole pressure solve, so the elimination chain is
+// factored once per operator and every smoothing sweep only multiplies and adds.
+static void factor_line(int n, const double* diag, const double* lower, const double* upper, double* inv_beta,
+                        double* lower_over_beta, double* back) {
   double beta = diag[0];
-  rhs[0] /= beta;
+  inv_beta[0] = 1.0 / beta, lower_over_beta[0] = 0.0, back[0] = 0.0;
   for (int k = 1; k < n; ++k) {
-    scratch[k] = -upper[k - 1] / beta;
-    beta = diag[k] + lower[k] * scratch[k];
-    rhs[k] = (rhs[k] + lower[k] * rhs[k - 1]) / beta;
+    back[k] = -upper[k - 1] / beta;
+    beta = diag[k] + lower[k] * back[k];
+    inv_beta[k] = 1.0 / beta;
+    lower_over_beta[k] = lower[k] * inv_beta[k];
   }
-  for (int k = n - 2; k >= 0; --k) rhs[k] -= scratch[k + 1] * rhs[k + 1];
 }
 
+void Multigrid::factor_lines(Level& L) {
+  const int ni = L.ni, nj = L.nj, n = ni * nj;
+  L.j_inv.assign(n, 0), L.j_low.assign(n, 0), L.j_back.assign(n, 0);
+  L.i_inv.assign(n, 0), L.i_low.assign(n, 0), L.i_back.assign(n, 0);
+  std::vector<double> d(std::max(ni, nj)), lo(d.size()), up(d.size());
+  for (int i = 0; i < ni; ++i) {  // eta lines: cells (i, 0..nj-1), coupled through eta faces
+    for (int j = 0; j < nj; ++j) {
+      d[j] = L.diag[i * nj + j];
+      lo[j] = j > 0 ? L.aeta[i * (nj + 1) + j] : 0.0;
+      up[j] = j < nj - 1 ? L.aeta[i * (nj + 1) + j + 1] : 0.0;
+    }
+    int o = i * nj;
+    factor_line(nj, d.data(), lo.data(), up.data(), &L.j_inv[o], &L.j_low[o], &L.j_back[o]);
+  }
+  for (int j = 0; j < nj; ++j) {  // xi lines: cells (0..ni-1, j), coupled through xi faces
+    for (int i = 0; i < ni; ++i) {
+      d[i] = L.diag[i * nj + j];
+      lo[i] = i > 0 ? L.axi[i * nj + j] : 0.0;
+      up[i] = i < ni - 1 ? L.axi[(i + 1) * nj + j] : 0.0;
+    }
+    int o = j * ni;
+    factor_line(ni, d.data(), lo.data(), up.data(), &L.i_inv[o], &L.i_low[o], &L.i_back[o]);
+  }
+}
+
+// Line Gauss-Seidel on eta line i: the xi neighbours (lines i -+ 1) are the
+// latest iterate, the line itself is solved exactly, in place.
 void Multigrid::line_j(Level& L, int i) {
-  const int nj = L.nj, ni = L.ni;
-  double* d = L.line_diag.data();
+  const int nj = L.nj, ni = L.ni, o = i * nj;
+  double* x = L.x.data() + o;
+  const double* b = L.b.data() + o;
+  const double* west = i > 0 ? x - nj : nullptr;
+  const double* east = i < ni - 1 ? x + nj : nullptr;
+  const double* a_west = L.axi.data() + o;
+  const double* a_east = L.axi.data() + o + nj;
+  const double *inv = &L.j_inv[o], *low = &L.j_low[o], *back = &L.j_back[o];
+  double y = 0;
   for (int j = 0; j < nj; ++j) {
-    int c = i * nj + j;
-    double s = L.b[c];
-    if (i > 0) s += L.axi[i * nj + j] * L.x[c - nj];
-    if (i < ni - 1) s += L.axi[(i + 1) * nj + j] * L.x[c + nj];
-    L.rhs[j] = s;
-    d[j] = L.diag[c];
-    L.lower[j] = j > 0 ? L.aeta[i * (nj + 1) + j] : 0.0;
-    L.upper[j] = j < nj - 1 ? L.aeta[i * (nj + 1) + j + 1] : 0.0;
+    double s = b[j];
+    if (west) s += a_west[j] * west[j];
+    if (east) s += a_east[j] * east[j];
+    y = s * inv[j] + low[j] * y;
+    x[j] = y;
   }
-  tridiagonal(nj, d, L.lower.data(), L.upper.data(), L.rhs.data(), L.scratch.data());
-  for (int j = 0; j < nj; ++j) L.x[i * nj + j] = L.rhs[j];
+  for (int j = nj - 2; j >= 0; --j) x[j] -= back[j + 1] * x[j + 1];
 }
 
+// The same on xi line j (stride nj in the cell numbering).
 void Multigrid::line_i(Level& L, int j) {
   const int nj = L.nj, ni = L.ni;
-  double* d = L.line_diag.data();
+  double* x = L.x.data();
+  const double* b = L.b.data();
+  const double *inv = &L.i_inv[j * ni], *low = &L.i_low[j * ni], *back = &L.i_back[j * ni];
+  const bool south = j > 0, north = j < nj - 1;
+  double y = 0;
   for (int i = 0; i < ni; ++i) {
     int c = i * nj + j;
-    double s = L.b[c];
-    if (j > 0) s += L.aeta[i * (nj + 1) + j] * L.x[c - 1];
-    if (j < nj - 1) s += L.aeta[i * (nj + 1) + j + 1] * L.x[c + 1];
-    L.rhs[i] = s;
-    d[i] = L.diag[c];
-    L.lower[i] = i > 0 ? L.axi[i * nj + j] : 0.0;
-    L.upper[i] = i < ni - 1 ? L.axi[(i + 1) * nj + j] : 0.0;
+    double s = b[c];
+    if (south) s += L.aeta[i * (nj + 1) + j] * x[c - 1];
+    if (north) s += L.aeta[i * (nj + 1) + j + 1] * x[c + 1];
+    y = s * inv[i] + low[i] * y;
+    x[c] = y;
   }
-  tridiagonal(ni, d, L.lower.data(), L.upper.data(), L.rhs.data(), L.scratch.data());
-  for (int i = 0; i < ni; ++i) L.x[i * nj + j] = L.rhs[i];
+  for (int i = ni - 2; i >= 0; --i) x[i * nj + j] -= back[i + 1] * x[(i + 1) * nj + j];
 }
 
 void Multigrid::smooth(int level, bool forward) {

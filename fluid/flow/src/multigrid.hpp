@@ -9,6 +9,7 @@
 // smoother alternating-direction line Gauss–Seidel (eta lines then xi lines
 // before the coarse correction, the reverse after), so one V-cycle is a
 // symmetric positive definite preconditioner and copes with the thin wall cells.
+// The line systems are factored once per operator.
 #pragma once
 
 #include "cosim/flow/fv_mesh.hpp"
@@ -35,11 +36,14 @@ class Multigrid {
     int ni = 0, nj = 0;
     std::vector<double> axi, aeta, diag;  // xi faces (ni+1)*nj, eta faces ni*(nj+1), cells
     std::vector<double> x, b, r;
-    std::vector<double> lower, upper, rhs, scratch, line_diag;  // line solver work, sized once
+    // Thomas factors of the eta lines (index i * nj + j) and the xi lines (j * ni + i):
+    // 1 / beta_k, lower_k / beta_k and the back-substitution multipliers.
+    std::vector<double> j_inv, j_low, j_back, i_inv, i_low, i_back;
   };
   void build_hierarchy();
   void apply(int level, const std::vector<double>& x, std::vector<double>& y) const;
   void smooth(int level, bool forward);
+  static void factor_lines(Level& L);
   void line_j(Level& L, int i);
   void line_i(Level& L, int j);
   void vcycle(int level);

@@ -48,7 +48,7 @@ void predictor_fluxes(const FvMesh& m, const Boundaries& bc, const std::vector<d
       case BoundaryKind::Wall: F[f] = G.empty() ? 0.0 : G[f]; break;
       case BoundaryKind::FarField:
         F[f] = side.u[pos] * m.sx[f] + side.v[pos] * m.sy[f];
-        far_area += std::hypot(m.sx[f], m.sy[f]);
+        far_area += m.area[f];
         break;
       case BoundaryKind::Axis:
       case BoundaryKind::Symmetry: F[f] = 0.0; break;
@@ -62,7 +62,7 @@ void predictor_fluxes(const FvMesh& m, const Boundaries& bc, const std::vector<d
       if (m.minus[f] >= 0 && m.plus[f] >= 0) continue;
       if (bc[m.side(f)].kind != BoundaryKind::FarField) continue;
       double out = m.minus[f] >= 0 ? 1.0 : -1.0;
-      F[f] -= out * imbalance * std::hypot(m.sx[f], m.sy[f]) / far_area;
+      F[f] -= out * imbalance * m.area[f] / far_area;
     }
 }
 

@@ -113,7 +113,7 @@ class AleFlowSolver {
   long step_ = 0;
   // Work arrays.
   MomentumWorkspace work_;
-  std::vector<double> ru1_, rv1_, ru2_, rv2_, u1_, v1_, faces_, div_, rhs_, gx_, gy_;
+  std::vector<double> v_old_, ru1_, rv1_, ru2_, rv2_, u1_, v1_, faces_, div_, rhs_, gx_, gy_;
 };
 
 }  // namespace cosim::flow

@@ -39,6 +39,7 @@ struct FvMesh {
   // Faces.
   std::vector<double> sx, sy;    // area vector [m^2/rad] or [m]
   std::vector<double> fx, fy;    // edge midpoint [m]
+  std::vector<double> area;      // |S| [m^2/rad] or [m]
   std::vector<int> minus, plus;  // cells on the -S and +S side, -1 outside
   std::vector<double> plus_weight;  // linear interpolation weight of the plus cell (interior faces)
   std::vector<double> normal_coeff; // |S|^2 / (S . d), d = centre-to-centre (interior) or centre-to-face (boundary)
@@ -65,6 +66,9 @@ struct FvMesh {
 
 // Builds all metrics of grid g.
 FvMesh build_mesh(const StructuredGrid& g, Geometry geometry);
+// Recomputes the geometric metrics of m for grid g of the same size (the moved
+// grid of the next step), reusing m's storage and its face-cell connectivity.
+void update_mesh(const StructuredGrid& g, FvMesh& m);
 
 // Signed first moment about the axis (axisymmetric) or area (planar) of a polygon.
 double polygon_volume(const double* x, const double* y, int n, Geometry geometry);
