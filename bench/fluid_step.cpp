@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
     int f = 1 << level;
     grid::GridSettings s;
     s.cells_around = 70 * f, s.cells_out = 60 * f, s.first_cell_m = 0.01 / f, s.far_field_radius_m = 30;
+    s.skirt_cells = 8 * f, s.control_decay = 0.3 / f;  // geometrically similar family
     grid::CGrid cg(s);
     Meridian canopy = spherical_cap(2.1336, 60 * M_PI / 180, 25, 0.0);
     cg.generate(canopy, -5.0);

@@ -8,10 +8,11 @@ namespace cosim::flow {
 
 void check_divergence(const FvMesh& m, const std::vector<double>& u, const std::vector<double>& v,
                       const std::vector<double>& p, double max_speed, long step, double time) {
+  const double max_speed2 = max_speed * max_speed;
   for (int c = 0; c < m.cells(); ++c) {
-    double speed = std::hypot(u[c], v[c]);
+    // One comparison per cell in the common case; NaN fails it as well.
+    if (u[c] * u[c] + v[c] * v[c] <= max_speed2 && std::isfinite(p[c])) continue;
     bool finite = std::isfinite(u[c]) && std::isfinite(v[c]) && std::isfinite(p[c]);
-    if (finite && speed <= max_speed) continue;
     int i = c / m.nj, j = c % m.nj;
     std::ostringstream s;
     s << "fluid diverged at step " << step << ", t = " << time << " s, cell (i=" << i << ", j=" << j << ") at (r="

@@ -13,7 +13,7 @@ double polygon_volume(const double* x, const double* y, int n, Geometry geometry
   // first moment about the axis = sum (x_k + x_k+1)(x_k y_k+1 - x_k+1 y_k) / 6.
   double sum = 0.0;
   for (int k = 0; k < n; ++k) {
-    int l = (k + 1) % n;
+    int l = k + 1 == n ? 0 : k + 1;
     double cross = x[k] * y[l] - x[l] * y[k];
     sum += geometry == Geometry::Axisymmetric ? (x[k] + x[l]) * cross / 6.0 : cross / 2.0;
   }

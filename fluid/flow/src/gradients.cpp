@@ -7,17 +7,27 @@ namespace cosim::flow {
 
 void gauss_gradient(const FvMesh& m, const std::vector<double>& phi, const std::vector<double>& fv,
                     std::vector<double>& gx, std::vector<double>& gy) {
-  const int nc = m.cells(), nf = m.faces();
+  const int ni = m.ni, nj = m.nj, nc = m.cells();
   gx.assign(nc, 0.0), gy.assign(nc, 0.0);
-  for (int f = 0; f < nf; ++f) {
-    int a = m.minus[f], b = m.plus[f];
-    double value;
-    if (a >= 0 && b >= 0)
-      value = phi[a] + m.plus_weight[f] * (phi[b] - phi[a]);
-    else
-      value = fv[f];
+  // Face by face in index order (xi faces, then eta faces), so that every cell
+  // sums its faces W, E, S, N in the same order whatever the loop structure.
+  auto add = [&](int f, int a, int b, double value) {
     if (a >= 0) gx[a] += value * m.sx[f], gy[a] += value * m.sy[f];
     if (b >= 0) gx[b] -= value * m.sx[f], gy[b] -= value * m.sy[f];
+  };
+  auto interior = [&](int f, int a, int b) {
+    double value = phi[a] + m.plus_weight[f] * (phi[b] - phi[a]);
+    gx[a] += value * m.sx[f], gy[a] += value * m.sy[f];
+    gx[b] -= value * m.sx[f], gy[b] -= value * m.sy[f];
+  };
+  for (int j = 0; j < nj; ++j) add(m.xi_face(0, j), -1, m.cell(0, j), fv[m.xi_face(0, j)]);
+  for (int i = 1; i < ni; ++i)
+    for (int j = 0; j < nj; ++j) interior(m.xi_face(i, j), m.cell(i - 1, j), m.cell(i, j));
+  for (int j = 0; j < nj; ++j) add(m.xi_face(ni, j), m.cell(ni - 1, j), -1, fv[m.xi_face(ni, j)]);
+  for (int i = 0; i < ni; ++i) {
+    add(m.eta_face(i, 0), -1, m.cell(i, 0), fv[m.eta_face(i, 0)]);
+    for (int j = 1; j < nj; ++j) interior(m.eta_face(i, j), m.cell(i, j - 1), m.cell(i, j));
+    add(m.eta_face(i, nj), m.cell(i, nj - 1), -1, fv[m.eta_face(i, nj)]);
   }
   for (int c = 0; c < nc; ++c) {
     gx[c] = (gx[c] - phi[c] * m.wedge[c]) / m.volume[c];

@@ -128,7 +128,9 @@ void Multigrid::factor_lines(Level& L) {
 }
 
 // Line Gauss-Seidel on eta line i: the xi neighbours (lines i -+ 1) are the
-// latest iterate, the line itself is solved exactly, in place.
+// latest iterate, the line itself is solved exactly, in place. Lines of one
+// colour (zebra) are independent, so two are swept together: the two
+// elimination chains overlap instead of waiting on each other.
 void Multigrid::line_j(Level& L, int i) {
   const int nj = L.nj, ni = L.ni, o = i * nj;
   double* x = L.x.data() + o;
@@ -147,6 +149,24 @@ void Multigrid::line_j(Level& L, int i) {
     x[j] = y;
   }
   for (int j = nj - 2; j >= 0; --j) x[j] -= back[j + 1] * x[j + 1];
+}
+
+// Two interior eta lines i and k of the same colour (0 < i, k < ni - 1).
+void Multigrid::line_j_pair(Level& L, int i, int k) {
+  const int nj = L.nj, oi = i * nj, ok = k * nj;
+  double *xi = L.x.data() + oi, *xk = L.x.data() + ok;
+  const double *bi = L.b.data() + oi, *bk = L.b.data() + ok;
+  const double *ai = L.axi.data() + oi, *ak = L.axi.data() + ok;
+  const double *inv_i = &L.j_inv[oi], *low_i = &L.j_low[oi], *back_i = &L.j_back[oi];
+  const double *inv_k = &L.j_inv[ok], *low_k = &L.j_low[ok], *back_k = &L.j_back[ok];
+  double yi = 0, yk = 0;
+  for (int j = 0; j < nj; ++j) {
+    double si = bi[j] + ai[j] * xi[j - nj] + ai[j + nj] * xi[j + nj];
+    double sk = bk[j] + ak[j] * xk[j - nj] + ak[j + nj] * xk[j + nj];
+    yi = si * inv_i[j] + low_i[j] * yi, yk = sk * inv_k[j] + low_k[j] * yk;
+    xi[j] = yi, xk[j] = yk;
+  }
+  for (int j = nj - 2; j >= 0; --j) xi[j] -= back_i[j + 1] * xi[j + 1], xk[j] -= back_k[j + 1] * xk[j + 1];
 }
 
 // The same on xi line j (stride nj in the cell numbering).
@@ -168,14 +188,76 @@ void Multigrid::line_i(Level& L, int j) {
   for (int i = ni - 2; i >= 0; --i) x[i * nj + j] -= back[i + 1] * x[(i + 1) * nj + j];
 }
 
+// Two interior xi lines j and k of the same colour (0 < j, k < nj - 1).
+void Multigrid::line_i_pair(Level& L, int j, int k) {
+  const int nj = L.nj, ni = L.ni;
+  double* x = L.x.data();
+  const double* b = L.b.data();
+  const double *inv_j = &L.i_inv[j * ni], *low_j = &L.i_low[j * ni], *back_j = &L.i_back[j * ni];
+  const double *inv_k = &L.i_inv[k * ni], *low_k = &L.i_low[k * ni], *back_k = &L.i_back[k * ni];
+  double yj = 0, yk = 0;
+  for (int i = 0; i < ni; ++i) {
+    const int cj = i * nj + j, ck = i * nj + k;
+    const double* a = L.aeta.data() + i * (nj + 1);
+    double sj = b[cj] + a[j] * x[cj - 1] + a[j + 1] * x[cj + 1];
+    double sk = b[ck] + a[k] * x[ck - 1] + a[k + 1] * x[ck + 1];
+    yj = sj * inv_j[i] + low_j[i] * yj, yk = sk * inv_k[i] + low_k[i] * yk;
+    x[cj] = yj, x[ck] = yk;
+  }
+  for (int i = ni - 2; i >= 0; --i) {
+    x[i * nj + j] -= back_j[i + 1] * x[(i + 1) * nj + j];
+    x[i * nj + k] -= back_k[i + 1] * x[(i + 1) * nj + k];
+  }
+}
+
+// All eta (or xi) lines of one colour: the end lines alone, interior ones in pairs.
+void Multigrid::eta_lines(Level& L, int colour) {
+  std::vector<int>& lines = line_list_;
+  lines.clear();
+  for (int i = colour; i < L.ni; i += 2) lines.push_back(i);
+  std::size_t k = 0;
+  while (k < lines.size()) {
+    int i = lines[k];
+    bool interior = i > 0 && i < L.ni - 1;
+    if (interior && k + 1 < lines.size() && lines[k + 1] < L.ni - 1) {
+      line_j_pair(L, i, lines[k + 1]);
+      k += 2;
+    } else {
+      line_j(L, i);
+      k += 1;
+    }
+  }
+}
+
+void Multigrid::xi_lines(Level& L, int colour) {
+  std::vector<int>& lines = line_list_;
+  lines.clear();
+  for (int j = colour; j < L.nj; j += 2) lines.push_back(j);
+  std::size_t k = 0;
+  while (k < lines.size()) {
+    int j = lines[k];
+    bool interior = j > 0 && j < L.nj - 1;
+    if (interior && k + 1 < lines.size() && lines[k + 1] < L.nj - 1) {
+      line_i_pair(L, j, lines[k + 1]);
+      k += 2;
+    } else {
+      line_i(L, j);
+      k += 1;
+    }
+  }
+}
+
+// Zebra line Gauss-Seidel: eta lines (even, odd colour), then xi lines; the
+// post-smoother runs the same blocks in reverse order, which keeps the V-cycle
+// symmetric.
 void Multigrid::smooth(int level, bool forward) {
   Level& L = levels_[level];
   if (forward) {
-    for (int i = 0; i < L.ni; ++i) line_j(L, i);
-    for (int j = 0; j < L.nj; ++j) line_i(L, j);
+    eta_lines(L, 0), eta_lines(L, 1);
+    xi_lines(L, 0), xi_lines(L, 1);
   } else {
-    for (int j = L.nj - 1; j >= 0; --j) line_i(L, j);
-    for (int i = L.ni - 1; i >= 0; --i) line_j(L, i);
+    xi_lines(L, 1), xi_lines(L, 0);
+    eta_lines(L, 1), eta_lines(L, 0);
   }
 }
 

@@ -6,8 +6,8 @@
 // a coarse face is two fine faces, with |S| and d both doubled, so
 // a_coarse = (a_1 + a_2) / 2. Prolongation is bilinear between coarse cell
 // centres (Neumann mirror at the boundary), restriction its transpose, and the
-// smoother alternating-direction line Gauss–Seidel (eta lines then xi lines
-// before the coarse correction, the reverse after), so one V-cycle is a
+// smoother alternating-direction zebra line Gauss–Seidel (eta lines then xi
+// lines, even colour first, before the coarse correction; the reverse after), so one V-cycle is a
 // symmetric positive definite preconditioner and copes with the thin wall cells.
 // The line systems are factored once per operator.
 #pragma once
@@ -46,11 +46,16 @@ class Multigrid {
   static void factor_lines(Level& L);
   void line_j(Level& L, int i);
   void line_i(Level& L, int j);
+  void line_j_pair(Level& L, int i, int k);
+  void line_i_pair(Level& L, int j, int k);
+  void eta_lines(Level& L, int colour);
+  void xi_lines(Level& L, int colour);
   void vcycle(int level);
 
   std::vector<Level> levels_;
   Eigen::LDLT<Eigen::MatrixXd> coarsest_;
   std::vector<double> cg_r_, cg_z_, cg_p_, cg_q_;
+  std::vector<int> line_list_;
 };
 
 }  // namespace cosim::flow
