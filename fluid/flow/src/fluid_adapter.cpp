@@ -179,7 +179,7 @@ class AleFluidAdapter : public FluidAdapter {
   }
 
   void check_grid(long step) {
-    grid::QualityReport q = grid::assess_quality(grid(), layout(), s_.grid.first_cell_m);
+    grid::QualityReport q = grid::find_folded_cells(grid());
     if (!q.folded()) return;
     std::ostringstream m;
     m << "fluid grid folded at step " << step << ", t = " << t_ << " s: " << q.folded_cells << " cells, first at (i="

@@ -66,6 +66,25 @@ QualityReport assess_quality(const StructuredGrid& g, const SurfaceLayout& layou
   return q;
 }
 
+QualityReport find_folded_cells(const StructuredGrid& g) {
+  QualityReport q;
+  for (int i = 0; i < g.ni; ++i)
+    for (int j = 0; j < g.nj; ++j) {
+      const double x[4] = {g.X(i, j), g.X(i + 1, j), g.X(i + 1, j + 1), g.X(i, j + 1)};
+      const double y[4] = {g.Y(i, j), g.Y(i + 1, j), g.Y(i + 1, j + 1), g.Y(i, j + 1)};
+      bool folded = false;
+      for (int k = 0; k < 4; ++k) {
+        const int n = (k + 1) % 4, p = (k + 3) % 4;
+        const double cross = (x[n] - x[k]) * (y[p] - y[k]) - (y[n] - y[k]) * (x[p] - x[k]);
+        folded = folded || !(cross > 0);
+      }
+      if (!folded) continue;
+      if (q.folded_cells == 0) q.first_folded_cell = {i, j};
+      ++q.folded_cells;
+    }
+  return q;
+}
+
 std::string format_quality(const QualityReport& q) {
   char line[512];
   std::snprintf(line, sizeof line,

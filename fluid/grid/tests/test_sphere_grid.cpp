@@ -36,3 +36,29 @@ TEST(SphereGrid, ValidOrthogonalWithTheRequestedFirstCell) {
     EXPECT_EQ(g.X(g.ni, j), 0.0);
   }
 }
+
+// The per-iteration fold check agrees with the full quality report: none on the
+// generated grid, and the same cells once an interior vertex is pushed across
+// its neighbours.
+TEST(SphereGrid, FoldCheckFindsTheCellsOfAPushedVertex) {
+  GridSettings s;
+  s.body = BodyKind::Solid;
+  s.cells_around = 40;
+  s.cells_out = 30;
+  s.first_cell_m = 0.01;
+  s.far_field_radius_m = 10.0;
+  CGrid grid(s);
+  grid.generate(sphere_meridian(0.5, 61), 0.0);
+  StructuredGrid g = grid.grid();
+  EXPECT_EQ(find_folded_cells(g).folded_cells, 0);
+  const int i = 20, j = 10;
+  // Past the vertex (i+1, j+1) diagonally: the four cells around (i, j) turn over.
+  g.X(i, j) = g.X(i + 1, j + 1) + (g.X(i + 1, j + 1) - g.X(i, j));
+  g.Y(i, j) = g.Y(i + 1, j + 1) + (g.Y(i + 1, j + 1) - g.Y(i, j));
+  const QualityReport full = assess_quality(g, grid.layout(), s.first_cell_m);
+  const QualityReport fast = find_folded_cells(g);
+  EXPECT_GT(full.folded_cells, 0);
+  EXPECT_EQ(fast.folded_cells, full.folded_cells);
+  EXPECT_EQ(fast.first_folded_cell.i, full.first_folded_cell.i);
+  EXPECT_EQ(fast.first_folded_cell.j, full.first_folded_cell.j);
+}

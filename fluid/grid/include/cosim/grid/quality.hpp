@@ -40,6 +40,10 @@ struct QualityReport {
 
 QualityReport assess_quality(const StructuredGrid& g, const SurfaceLayout& layout, double first_cell_m);
 
+// The fold check alone (the corner Jacobians), cheap enough for every coupling
+// iteration: folded_cells and first_folded_cell are set, the rest left at zero.
+QualityReport find_folded_cells(const StructuredGrid& g);
+
 // One line of a mesh-checker style report.
 std::string format_quality(const QualityReport& q);
 
