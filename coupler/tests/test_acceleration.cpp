@@ -59,6 +59,18 @@ TEST(Acceleration, ConstantRelaxationConvergesWhenOmegaIsSmallEnough) {
   EXPECT_GT(iterations_to_converge("constant", h, 0.5), 200);
 }
 
+TEST(Acceleration, ConstantRelaxationOfOneHandsOnTheAnswerExactly) {
+  AccelerationSettings s;
+  s.type = "constant";
+  s.relaxation = 1.0;
+  auto acc = cosim::make_acceleration(s);
+  Eigen::VectorXd x(3), x_tilde(3);
+  x << 12345.678, -0.1, 3e4;
+  x_tilde << 12345.679, 0.3, 29999.99999;  // x + (x~ - x) would round
+  Eigen::VectorXd next = acc->next(x, x_tilde);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(next(i), x_tilde(i)) << i;
+}
+
 TEST(Acceleration, AitkenIsExactOnAScalarLinearProblem) {
   Linear h{Eigen::MatrixXd::Constant(1, 1, -100.0), Eigen::VectorXd::Constant(1, 3.0)};
   // The second Aitken factor is the secant: x_2 is the fixed point.

@@ -10,10 +10,8 @@ answers iterations 0, 1 and 3 with the same STATE and iteration 2 with a
 different one (faster); a fluid that repeats its step bit for bit then sends
 identical loads at iterations 1, 2 and 4. Exit 0 when it does, 1 when not.
 
-A diagnostic, not yet in the test suite: the `fluid` repeats its first step
-bit for bit but from the second step on its first attempt differs from the
-repeats by ~4e-12 Pa (the repeats agree among themselves), e.g. with
-coupling.implicit {min_iterations: 5, max_iterations: 5, on_max_iterations:
+Used by test_strong_coupling.py (Checkpoint.test_fluid_repeats_a_step_bit_for_bit)
+with coupling.implicit {min_iterations: 5, max_iterations: 5, on_max_iterations:
 "warn", acceleration: {type: "constant", relaxation: 1}}.
 """
 import json

@@ -25,6 +25,7 @@ import harness
 M, V0, PERIOD = 1.0, 0.5, 1.0
 AREA = math.pi
 REPEAT_PEER = os.path.join(harness.HERE, "repeat_peer.py")
+REPEAT_STRUCTURE_PEER = os.path.join(harness.HERE, "repeat_structure_peer.py")
 
 
 def case(ratio, dt, scheme="explicit", acceleration=None, added_mass=None, t_end=1.0):
@@ -168,6 +169,22 @@ class Checkpoint(unittest.TestCase):
     def test_prescribed_shape_repeats_a_step_bit_for_bit(self):
         self.check({"executable": "prescribed-shape", "law": "inflating_cap", "length_m": 2.0, "nodes": 9,
                     "half_angle_start_deg": 10, "half_angle_end_deg": 80, "ramp_start_s": 0, "ramp_end_s": 0.2})
+
+    def test_fluid_repeats_a_step_bit_for_bit(self):
+        # The fluid (grid, flow, loads) against a structure peer that repeats its
+        # STATE; constant relaxation 1 hands the fluid's answers on unchanged.
+        c = {"run": {"t_end_s": 0.002, "dt_max_s": 2e-4},
+             "coupling": {"scheme": "implicit", "timeout_s": 60,
+                          "implicit": {"min_iterations": 5, "max_iterations": 5, "on_max_iterations": "warn",
+                                       "acceleration": {"type": "constant", "relaxation": 1.0}}},
+             "fluid": {"executable": "fluid", "density_kg_m3": 1.225, "kinematic_viscosity_m2_s": 1.5e-5,
+                       "grid": {"cells_around": 40, "cells_out": 30, "first_cell_m": 0.02,
+                                "far_field_radius_m": 20}},
+             "structure": {"executable": REPEAT_STRUCTURE_PEER, "length_m": 2.1336, "half_angle_deg": 60,
+                           "nodes": 25, "velocity_m_s": -2.0}}
+        run = harness.run_case(self, c)
+        self.assertEqual(run.returncode, 0, run.stderr + run.log("structure"))
+        self.assertIn("10 steps, repeats identical", run.log("structure"))
 
 
 if __name__ == "__main__":
