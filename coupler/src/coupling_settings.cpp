@@ -12,6 +12,7 @@ ImplicitSettings parse_implicit(const Config& c) {
   s.relative_tolerance = c.real_or("relative_tolerance", s.relative_tolerance, Bounds::non_negative());
   s.absolute_tolerance = c.real_or("absolute_tolerance_pa", s.absolute_tolerance, Bounds::non_negative());
   s.stop_at_max = c.string_or("on_max_iterations", "stop", {"stop", "warn"}) == "stop";
+  s.extrapolation_order = static_cast<int>(c.integer_or("extrapolation_order", s.extrapolation_order, 0, 1));
   Config a = c.optional_section("acceleration");
   s.acceleration.type = a.string_or("type", s.acceleration.type, {"constant", "aitken", "iqn-ils"});
   s.acceleration.relaxation =

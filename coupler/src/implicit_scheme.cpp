@@ -133,6 +133,8 @@ SchemeSummary run_fluid_implicit(const SchemeContext& c, FluidAdapter& solver) {
   summary.wall_solver += seconds_since(t_solve);
   long last_iterations = 0;
   double last_residual = 0.0;
+  std::vector<double> dp_before;  // the loads one step earlier, for extrapolation_order 1
+  double dt_before = 0.0;
   for (;;) {
     check_finite(dp, "fluid dp", step, n);
     const bool last = reached_end(t, c.run.t_end);
@@ -155,6 +157,13 @@ SchemeSummary run_fluid_implicit(const SchemeContext& c, FluidAdapter& solver) {
     }
     solver.save_checkpoint();
     Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(dp.data(), static_cast<Eigen::Index>(n)), x_tilde;
+    // First iterate: the last step's loads, or their linear extrapolation to
+    // the end of this step (a first-order predictor; the converged answer is
+    // the same, only the iteration starts nearer to it).
+    if (settings.extrapolation_order == 1 && dp_before.size() == n) {
+      const double ratio = dt / dt_before;
+      for (std::size_t i = 0; i < n; ++i) x(i) += ratio * (dp[i] - dp_before[i]);
+    }
     InterfaceState trial;
     long k = 0;
     for (;; ++k) {
@@ -197,6 +206,7 @@ SchemeSummary run_fluid_implicit(const SchemeContext& c, FluidAdapter& solver) {
     acceleration->end_step();
     last_iterations = k + 1;
     summary.iterations += last_iterations;
+    dp_before = dp, dt_before = dt;
     dp.assign(x_tilde.data(), x_tilde.data() + n);
     state = trial;
     ++step;

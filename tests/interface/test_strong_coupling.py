@@ -121,6 +121,22 @@ class Implicit(unittest.TestCase):
         print("mean iterations per step at m_a/m = 100:", means)
         self.assertLess(means["iqn-ils"], means["aitken"])
 
+    def test_extrapolated_first_iterate_saves_iterations(self):
+        # coupling.implicit.extrapolation_order 1 starts each step from the loads
+        # extrapolated linearly: the same converged solution, fewer iterations.
+        means = {}
+        for order in (0, 1):
+            c, m_a, K = case(10, 0.01, "implicit", {"type": "constant", "relaxation": 0.05})
+            c["coupling"]["implicit"]["extrapolation_order"] = order
+            run = harness.run_case(self, c)
+            self.assertEqual(run.returncode, 0, run.stderr)
+            y = run.read("structure", "/interface/payload_position")
+            exact = implicit_recurrence(m_a, K, 0.01, 100)
+            self.assertLess(np.max(np.abs(y - exact)), 1e-8 * np.max(np.abs(exact)), order)
+            means[order] = float(np.mean(run.read("fluid", "/coupling/iterations")[1:]))
+        print("mean iterations per step, extrapolation order 0 and 1:", means)
+        self.assertLess(means[1], means[0])
+
 
 class AddedMassStabilisation(unittest.TestCase):
     def test_exact_added_mass_gives_the_monolithic_response(self):

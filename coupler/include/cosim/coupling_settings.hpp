@@ -15,6 +15,8 @@ struct ImplicitSettings {
   double relative_tolerance = 1e-6;  // coupling.implicit.relative_tolerance [-]: |r| <= tol |x~|
   double absolute_tolerance = 1e-8;  // coupling.implicit.absolute_tolerance_pa [Pa]: RMS of r
   bool stop_at_max = true;           // coupling.implicit.on_max_iterations: "stop" | "warn"
+  int extrapolation_order = 0;       // coupling.implicit.extrapolation_order: first iterate of a step,
+                                     // 0 = the last step's loads, 1 = linear from the last two
   AccelerationSettings acceleration;  // coupling.implicit.acceleration.{type, relaxation, reuse_steps, filter_epsilon}
 };
 
