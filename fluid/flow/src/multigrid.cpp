@@ -210,41 +210,28 @@ void Multigrid::line_i_pair(Level& L, int j, int k) {
   }
 }
 
-// All eta (or xi) lines of one colour: the end lines alone, interior ones in pairs.
-void Multigrid::eta_lines(Level& L, int colour) {
-  std::vector<int>& lines = line_list_;
-  lines.clear();
-  for (int i = colour; i < L.ni; i += 2) lines.push_back(i);
-  std::size_t k = 0;
-  while (k < lines.size()) {
-    int i = lines[k];
-    bool interior = i > 0 && i < L.ni - 1;
-    if (interior && k + 1 < lines.size() && lines[k + 1] < L.ni - 1) {
-      line_j_pair(L, i, lines[k + 1]);
-      k += 2;
+// Lines colour, colour + 2, ... of `count`: interior ones in pairs, the end
+// lines (one neighbour only) alone.
+template <class Single, class Pair>
+static void sweep_colour(int count, int colour, Single single, Pair pair) {
+  int k = colour;
+  while (k < count) {
+    if (k > 0 && k + 2 < count - 1) {
+      pair(k, k + 2);
+      k += 4;
     } else {
-      line_j(L, i);
-      k += 1;
+      single(k);
+      k += 2;
     }
   }
 }
 
+void Multigrid::eta_lines(Level& L, int colour) {
+  sweep_colour(L.ni, colour, [&](int i) { line_j(L, i); }, [&](int i, int k) { line_j_pair(L, i, k); });
+}
+
 void Multigrid::xi_lines(Level& L, int colour) {
-  std::vector<int>& lines = line_list_;
-  lines.clear();
-  for (int j = colour; j < L.nj; j += 2) lines.push_back(j);
-  std::size_t k = 0;
-  while (k < lines.size()) {
-    int j = lines[k];
-    bool interior = j > 0 && j < L.nj - 1;
-    if (interior && k + 1 < lines.size() && lines[k + 1] < L.nj - 1) {
-      line_i_pair(L, j, lines[k + 1]);
-      k += 2;
-    } else {
-      line_i(L, j);
-      k += 1;
-    }
-  }
+  sweep_colour(L.nj, colour, [&](int j) { line_i(L, j); }, [&](int j, int k) { line_i_pair(L, j, k); });
 }
 
 // Zebra line Gauss-Seidel: eta lines (even, odd colour), then xi lines; the

@@ -55,7 +55,6 @@ class Multigrid {
   std::vector<Level> levels_;
   Eigen::LDLT<Eigen::MatrixXd> coarsest_;
   std::vector<double> cg_r_, cg_z_, cg_p_, cg_q_;
-  std::vector<int> line_list_;
 };
 
 }  // namespace cosim::flow
