@@ -15,11 +15,9 @@ void momentum_rate(const FvMesh& m, const Boundaries& bc, double nu, const std::
     int c = m.inner_cell(f);
     boundary_velocity(m, bc, f, u[c], v[c], w.ub[f], w.vb[f]);
   }
-  gauss_gradient(m, u, w.ub, w.gux, w.guy);
-  gauss_gradient(m, v, w.vb, w.gvx, w.gvy);
+  gauss_gradient_pair(m, u, w.ub, w.gux, w.guy, v, w.vb, w.gvx, w.gvy);
   w.lux = w.gux, w.luy = w.guy, w.lvx = w.gvx, w.lvy = w.gvy;
-  limit_gradient(m, u, w.ub, w.lux, w.luy);
-  limit_gradient(m, v, w.vb, w.lvx, w.lvy);
+  limit_gradient_pair(m, u, w.ub, w.lux, w.luy, v, w.vb, w.lvx, w.lvy);
 
   ru.assign(nc, 0.0), rv.assign(nc, 0.0);
   for (int f = 0; f < nf; ++f) {

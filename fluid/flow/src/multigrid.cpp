@@ -51,10 +51,17 @@ void Multigrid::build_hierarchy() {
     C.diag.back() += 0.5 * (F.diag[fl] - fine_faces);
     levels_.push_back(std::move(C));
   }
-  for (Level& L : levels_) {
+  for (std::size_t k = 0; k < levels_.size(); ++k) {
+    Level& L = levels_[k];
     int n = L.ni * L.nj;
     L.x.assign(n, 0), L.b.assign(n, 0), L.r.assign(n, 0);
     factor_lines(L);
+    if (k + 1 < levels_.size()) {  // the nearer neighbour of each fine line's parent (mirrored at the ends)
+      const Level& C = levels_[k + 1];
+      L.near_i.resize(L.ni), L.near_j.resize(L.nj);
+      for (int i = 0; i < L.ni; ++i) L.near_i[i] = std::clamp(i / 2 + (i % 2 == 0 ? -1 : 1), 0, C.ni - 1);
+      for (int j = 0; j < L.nj; ++j) L.near_j[j] = std::clamp(j / 2 + (j % 2 == 0 ? -1 : 1), 0, C.nj - 1);
+    }
   }
   const Level& C = levels_.back();
   const int n = C.ni * C.nj;
@@ -75,16 +82,26 @@ void Multigrid::apply(int level, const std::vector<double>& x, std::vector<doubl
   const Level& L = levels_[level];
   const int ni = L.ni, nj = L.nj;
   y.resize(ni * nj);
-  for (int i = 0; i < ni; ++i)
+  // Row by row, the neighbours' terms in the order W, E, S, N for every cell.
+  for (int i = 0; i < ni; ++i) {
+    const int o = i * nj;
+    const double* xc = x.data() + o;
+    const double* d = L.diag.data() + o;
+    const double* a_west = L.axi.data() + o;
+    const double* a_east = L.axi.data() + o + nj;
+    const double* a_eta = L.aeta.data() + i * (nj + 1);
+    const double* west = i > 0 ? xc - nj : nullptr;
+    const double* east = i < ni - 1 ? xc + nj : nullptr;
+    double* yc = y.data() + o;
     for (int j = 0; j < nj; ++j) {
-      int c = i * nj + j;
-      double s = L.diag[c] * x[c];
-      if (i > 0) s -= L.axi[i * nj + j] * x[c - nj];
-      if (i < ni - 1) s -= L.axi[(i + 1) * nj + j] * x[c + nj];
-      if (j > 0) s -= L.aeta[i * (nj + 1) + j] * x[c - 1];
-      if (j < nj - 1) s -= L.aeta[i * (nj + 1) + j + 1] * x[c + 1];
-      y[c] = s;
+      double s = d[j] * xc[j];
+      if (west) s -= a_west[j] * west[j];
+      if (east) s -= a_east[j] * east[j];
+      if (j > 0) s -= a_eta[j] * xc[j - 1];
+      if (j < nj - 1) s -= a_eta[j + 1] * xc[j + 1];
+      yc[j] = s;
     }
+  }
 }
 
 // Thomas factors of the line systems diag x_k - lower_k x_(k-1) - upper_k x_(k+1):
@@ -259,28 +276,33 @@ void Multigrid::vcycle(int level) {
   apply(level, F.x, F.r);
   for (std::size_t c = 0; c < F.r.size(); ++c) F.r[c] = F.b[c] - F.r[c];
   Level& C = levels_[level + 1];
-  // Bilinear weights of fine cell (i, j) on its parent and the nearer neighbours.
-  auto for_weights = [&](int i, int j, auto&& use) {
-    int I = i / 2, J = j / 2;
-    int I2 = std::clamp(I + ((i % 2 == 0) ? -1 : 1), 0, C.ni - 1);
-    int J2 = std::clamp(J + ((j % 2 == 0) ? -1 : 1), 0, C.nj - 1);
-    use(I * C.nj + J, 9.0 / 16), use(I2 * C.nj + J, 3.0 / 16), use(I * C.nj + J2, 3.0 / 16),
-        use(I2 * C.nj + J2, 1.0 / 16);
-  };
+  // Bilinear weights of fine cell (i, j): 9/16 on its parent (I, J), 3/16 on
+  // the parents (I2, J) and (I, J2) nearer to it, 1/16 on (I2, J2).
+  constexpr double w_parent = 9.0 / 16, w_side = 3.0 / 16, w_corner = 1.0 / 16;
   std::fill(C.b.begin(), C.b.end(), 0.0);
-  for (int i = 0; i < F.ni; ++i)
+  for (int i = 0; i < F.ni; ++i) {
+    double* b_parent = C.b.data() + (i / 2) * C.nj;
+    double* b_near = C.b.data() + F.near_i[i] * C.nj;
+    const double* r = F.r.data() + i * F.nj;
     for (int j = 0; j < F.nj; ++j) {
-      double r = F.r[i * F.nj + j];
-      for_weights(i, j, [&](int c, double w) { C.b[c] += w * r; });
+      const int J = j / 2, J2 = F.near_j[j];
+      b_parent[J] += w_parent * r[j], b_near[J] += w_side * r[j], b_parent[J2] += w_side * r[j];
+      b_near[J2] += w_corner * r[j];
     }
+  }
   std::fill(C.x.begin(), C.x.end(), 0.0);
   vcycle(level + 1);
-  for (int i = 0; i < F.ni; ++i)
+  for (int i = 0; i < F.ni; ++i) {
+    const double* x_parent = C.x.data() + (i / 2) * C.nj;
+    const double* x_near = C.x.data() + F.near_i[i] * C.nj;
+    double* x = F.x.data() + i * F.nj;
     for (int j = 0; j < F.nj; ++j) {
+      const int J = j / 2, J2 = F.near_j[j];
       double e = 0;
-      for_weights(i, j, [&](int c, double w) { e += w * C.x[c]; });
-      F.x[i * F.nj + j] += e;
+      e += w_parent * x_parent[J], e += w_side * x_near[J], e += w_side * x_parent[J2], e += w_corner * x_near[J2];
+      x[j] += e;
     }
+  }
   smooth(level, false);
 }
 

@@ -39,6 +39,9 @@ class Multigrid {
     // Thomas factors of the eta lines (index i * nj + j) and the xi lines (j * ni + i):
     // 1 / beta_k, lower_k / beta_k and the back-substitution multipliers.
     std::vector<double> j_inv, j_low, j_back, i_inv, i_low, i_back;
+    // Transfer to the next coarser level: the parent of fine line i is i / 2, and
+    // near_i[i] the parent line nearer to it on the other side (j likewise).
+    std::vector<int> near_i, near_j;
   };
   void build_hierarchy();
   void apply(int level, const std::vector<double>& x, std::vector<double>& y) const;

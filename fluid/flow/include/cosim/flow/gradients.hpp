@@ -23,4 +23,12 @@ void gauss_gradient(const FvMesh& mesh, const std::vector<double>& phi, const st
 void limit_gradient(const FvMesh& mesh, const std::vector<double>& phi, const std::vector<double>& face_values,
                     std::vector<double>& gx, std::vector<double>& gy);
 
+// Both velocity components in one pass: the same results as two calls.
+void gauss_gradient_pair(const FvMesh& mesh, const std::vector<double>& u, const std::vector<double>& u_faces,
+                         std::vector<double>& gux, std::vector<double>& guy, const std::vector<double>& v,
+                         const std::vector<double>& v_faces, std::vector<double>& gvx, std::vector<double>& gvy);
+void limit_gradient_pair(const FvMesh& mesh, const std::vector<double>& u, const std::vector<double>& u_faces,
+                         std::vector<double>& gux, std::vector<double>& guy, const std::vector<double>& v,
+                         const std::vector<double>& v_faces, std::vector<double>& gvx, std::vector<double>& gvy);
+
 }  // namespace cosim::flow
