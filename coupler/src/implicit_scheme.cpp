@@ -206,7 +206,7 @@ SchemeSummary run_fluid_implicit(const SchemeContext& c, FluidAdapter& solver) {
     acceleration->end_step();
     last_iterations = k + 1;
     summary.iterations += last_iterations;
-    dp_before = dp, dt_before = dt;
+    if (settings.extrapolation_order == 1) dp_before = dp, dt_before = dt;
     dp.assign(x_tilde.data(), x_tilde.data() + n);
     state = trial;
     ++step;

@@ -102,11 +102,6 @@ void gauss_gradient_pair(const FvMesh& m, const std::vector<double>& u, const st
   gauss<2>(m, Fields<2>{{&u, &v}, {&ub, &vb}, {&gux, &gvx}, {&guy, &gvy}});
 }
 
-void limit_gradient(const FvMesh& m, const std::vector<double>& phi, const std::vector<double>& fv,
-                    std::vector<double>& gx, std::vector<double>& gy) {
-  limit<1>(m, Fields<1>{{&phi}, {&fv}, {&gx}, {&gy}});
-}
-
 void limit_gradient_pair(const FvMesh& m, const std::vector<double>& u, const std::vector<double>& ub,
                          std::vector<double>& gux, std::vector<double>& guy, const std::vector<double>& v,
                          const std::vector<double>& vb, std::vector<double>& gvx, std::vector<double>& gvy) {

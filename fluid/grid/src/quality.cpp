@@ -5,6 +5,15 @@
 #include <cstdio>
 
 namespace cosim::grid {
+namespace {
+
+// The Jacobian at corner k of a cell: the cross product of its two edges.
+double corner_cross(const double x[4], const double y[4], int k) {
+  const int n = (k + 1) % 4, p = (k + 3) % 4;
+  return (x[n] - x[k]) * (y[p] - y[k]) - (y[n] - y[k]) * (x[p] - x[k]);
+}
+
+}  // namespace
 
 QualityReport assess_quality(const StructuredGrid& g, const SurfaceLayout& layout, double d) {
   QualityReport q;
@@ -19,7 +28,7 @@ QualityReport assess_quality(const StructuredGrid& g, const SurfaceLayout& layou
       for (int k = 0; k < 4; ++k) {
         const int n = (k + 1) % 4, p = (k + 3) % 4;
         const double e1x = x[n] - x[k], e1y = y[n] - y[k], e2x = x[p] - x[k], e2y = y[p] - y[k];
-        const double cross = e1x * e2y - e1y * e2x, dot = e1x * e2x + e1y * e2y;
+        const double cross = corner_cross(x, y, k), dot = e1x * e2x + e1y * e2y;
         const double l1 = std::hypot(e1x, e1y), l2 = std::hypot(e2x, e2y);
         jmin = std::min(jmin, cross);
         smin = std::min(smin, l1 > 0 && l2 > 0 ? cross / (l1 * l2) : -1.0);
@@ -73,11 +82,7 @@ QualityReport find_folded_cells(const StructuredGrid& g) {
       const double x[4] = {g.X(i, j), g.X(i + 1, j), g.X(i + 1, j + 1), g.X(i, j + 1)};
       const double y[4] = {g.Y(i, j), g.Y(i + 1, j), g.Y(i + 1, j + 1), g.Y(i, j + 1)};
       bool folded = false;
-      for (int k = 0; k < 4; ++k) {
-        const int n = (k + 1) % 4, p = (k + 3) % 4;
-        const double cross = (x[n] - x[k]) * (y[p] - y[k]) - (y[n] - y[k]) * (x[p] - x[k]);
-        folded = folded || !(cross > 0);
-      }
+      for (int k = 0; k < 4; ++k) folded = folded || !(corner_cross(x, y, k) > 0);
       if (!folded) continue;
       if (q.folded_cells == 0) q.first_folded_cell = {i, j};
       ++q.folded_cells;

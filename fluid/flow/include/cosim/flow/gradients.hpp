@@ -1,5 +1,5 @@
 // Cell gradients by the Gauss (Green) theorem on the wedge, and the
-// Barth–Jespersen limiter used by the convection scheme.
+// Barth–Jespersen limiter used by the convection scheme (on both velocity components).
 //
 //   V grad(phi) = sum_f phi_f S_f - phi_c wedge e_r
 // The wedge term (axisymmetric only) is the side faces' contribution, so a
@@ -17,16 +17,14 @@ namespace cosim::flow {
 void gauss_gradient(const FvMesh& mesh, const std::vector<double>& phi, const std::vector<double>& face_values,
                     std::vector<double>& gx, std::vector<double>& gy);
 
-// Scales each cell's gradient so that the reconstruction phi_c + g . (x_f - x_c)
-// at its face midpoints stays within the range of the cell and its face
-// neighbours (Barth & Jespersen 1989): keeps convection bounded at high Re.
-void limit_gradient(const FvMesh& mesh, const std::vector<double>& phi, const std::vector<double>& face_values,
-                    std::vector<double>& gx, std::vector<double>& gy);
-
-// Both velocity components in one pass: the same results as two calls.
+// gauss_gradient for both velocity components in one pass (the same results).
 void gauss_gradient_pair(const FvMesh& mesh, const std::vector<double>& u, const std::vector<double>& u_faces,
                          std::vector<double>& gux, std::vector<double>& guy, const std::vector<double>& v,
                          const std::vector<double>& v_faces, std::vector<double>& gvx, std::vector<double>& gvy);
+// Scales each cell's gradient of u and of v so that the reconstruction
+// phi_c + g . (x_f - x_c) at its face midpoints stays within the range of the
+// cell and its face neighbours (Barth & Jespersen 1989): keeps convection
+// bounded at high Re.
 void limit_gradient_pair(const FvMesh& mesh, const std::vector<double>& u, const std::vector<double>& u_faces,
                          std::vector<double>& gux, std::vector<double>& guy, const std::vector<double>& v,
                          const std::vector<double>& v_faces, std::vector<double>& gvx, std::vector<double>& gvy);
