@@ -4,7 +4,9 @@
 #include "cosim/coupling_scheme.hpp"
 #include "cosim/interrupt.hpp"
 #include "cosim/log.hpp"
+#include "scheme_common.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -107,12 +109,16 @@ int participant_main(int argc, char** argv, const std::string& program, Role rol
     options.handshake_timeout = coupling.handshake_timeout;
     Participant link(options);
     try {
+      const auto started = scheme_detail::Clock::now();
       SchemeSummary s = run_scheme(SchemeContext{link, run, coupling, recorder, progress}, *solver);
+      const double total = scheme_detail::seconds_since(started);
       std::ostringstream line;
       line << "done: " << s.steps << " steps to t = " << s.t_end << " s; wall time in solver " << s.wall_solver
            << " s, in coupling " << s.wall_coupling << " s";
       if (coupling.scheme == "implicit" && s.steps > 0)
         line << "; " << s.iterations << " coupling iterations (" << double(s.iterations) / s.steps << " per step)";
+      // The rest of this side's run: checkpoints, records, acceleration, progress.
+      line << "; other " << std::max(0.0, total - s.wall_solver - s.wall_coupling) << " s of " << total << " s";
       log::info(line.str());
       solver->finish();
     } catch (const CouplingError& e) {

@@ -6,6 +6,7 @@ add_library(cosim_flow
   src/boundary_conditions.cpp
   src/gradients.cpp
   src/momentum.cpp
+  src/implicit_momentum.cpp
   src/projection.cpp
   src/multigrid.cpp
   src/pressure_solver.cpp
@@ -21,7 +22,8 @@ if(COSIM_BUILD_TESTS)
     tests/test_grid_motion.cpp
     tests/test_pressure_solver.cpp
     tests/test_poiseuille.cpp
-    tests/test_manufactured.cpp)
+    tests/test_manufactured.cpp
+    tests/test_implicit_momentum.cpp)
   target_link_libraries(flow_tests PRIVATE cosim_flow GTest::gtest_main)
   gtest_discover_tests(flow_tests DISCOVERY_TIMEOUT 60)
 endif()
@@ -84,5 +86,12 @@ if(COSIM_BUILD_TESTS AND TARGET cosim_grid AND TARGET cosim)
   endforeach()
   # Disk added mass: mean drag over 0.02-0.1 s within 10% of (8/3) rho a^3 * 1 m/s^2.
   cosim_fluid_validation(validation_disk_added_mass ${_cfg}/disk_added_mass.json ""
+                         "1;2;--check-mean-drag;0.02;0.1;2.6667;0.10")
+  # The implicit momentum predictor at the C-9 case's CFL 10 (docs/validation.md §7):
+  # the same acceptance on the finest sphere grid, and the disk's added mass.
+  set(_implicit "fluid.predictor=implicit;fluid.cfl=10")
+  cosim_fluid_validation(validation_sphere_re100_144x126_implicit ${_cfg}/sphere_re100.json
+                         "${_fine};${_implicit};run.dt_max_s=0.2" "1;1;--check-cd;1.087;0.02;--check-ls;0.88;0.05")
+  cosim_fluid_validation(validation_disk_added_mass_implicit ${_cfg}/disk_added_mass.json "${_implicit}"
                          "1;2;--check-mean-drag;0.02;0.1;2.6667;0.10")
 endif()

@@ -93,7 +93,6 @@ StepReport AleFlowSolver::advance(double dt) {
   if (!(dt > 0) || !std::isfinite(dt)) throw std::invalid_argument("AleFlowSolver::advance: dt must be positive");
   const int nc = mesh_.cells(), nf = mesh_.faces();
   v_old_ = mesh_.volume;
-  const std::vector<double>& v_old = v_old_;
   if (moved_) {
     grid_flux_ = swept_face_volumes(grid_, next_, geometry_);
     for (double& g : grid_flux_) g /= dt;
@@ -111,28 +110,19 @@ StepReport AleFlowSolver::advance(double dt) {
   // Pressure force of p^n on the new grid, and the body force at mid-step.
   pressure_gradient();
   std::vector<double> fu(nc), fv(nc);
-  const double rho = props_.density, nu = props_.kinematic_viscosity;
+  const double rho = props_.density;
   for (int c = 0; c < nc; ++c) {
     double ax = 0, ay = 0;
     if (source_) source_(m.xc[c], m.yc[c], t_ + 0.5 * dt, ax, ay);
     fu[c] = m.volume[c] * (ax - gpx_[c] / rho);
     fv[c] = m.volume[c] * (ay - gpy_[c] / rho);
   }
-  // Heun (SSP-RK2) stages on V u: the GCL holds at each stage because the
-  // fluid fluxes are divergence-free and sum G = (V_new - V_old) / dt.
-  momentum_rate(m, bc_, nu, rel, u_, v_, work_, ru1_, rv1_);
-  u1_.resize(nc), v1_.resize(nc);
-  for (int c = 0; c < nc; ++c) {
-    u1_[c] = (v_old[c] * u_[c] + dt * (ru1_[c] + fu[c])) / m.volume[c];
-    v1_[c] = (v_old[c] * v_[c] + dt * (rv1_[c] + fv[c])) / m.volume[c];
-  }
-  momentum_rate(m, bc_, nu, rel, u1_, v1_, work_, ru2_, rv2_);
-  for (int c = 0; c < nc; ++c) {
-    u_[c] = (v_old[c] * u_[c] + dt * (0.5 * (ru1_[c] + ru2_[c]) + fu[c])) / m.volume[c];
-    v_[c] = (v_old[c] * v_[c] + dt * (0.5 * (rv1_[c] + rv2_[c]) + fv[c])) / m.volume[c];
-  }
-  // Projection.
   StepReport report;
+  if (props_.predictor == Predictor::Implicit)
+    implicit_predictor(dt, rel, fu, fv, report);
+  else
+    heun_predictor(dt, rel, fu, fv);
+  // Projection.
   predictor_fluxes(m, bc_, u_, v_, p_, gpx_, gpy_, dt / rho, grid_flux_, flux_);
   project(dt / rho, q_, report);
   for (int c = 0; c < nc; ++c) p_[c] += rho * q_[c] / dt;
@@ -154,6 +144,45 @@ StepReport AleFlowSolver::advance(double dt) {
   ++step_;
   check_divergence(m, u_, v_, p_, props_.max_speed, step_, t_);
   return report;
+}
+
+// Heun (SSP-RK2) stages on V u: the GCL holds at each stage because the
+// fluid fluxes are divergence-free and sum G = (V_new - V_old) / dt.
+void AleFlowSolver::heun_predictor(double dt, const std::vector<double>& rel, const std::vector<double>& fu,
+                                   const std::vector<double>& fv) {
+  const FvMesh& m = mesh_;
+  const int nc = m.cells();
+  const std::vector<double>& v_old = v_old_;
+  const double nu = props_.kinematic_viscosity;
+  momentum_rate(m, bc_, nu, rel, u_, v_, work_, ru1_, rv1_);
+  u1_.resize(nc), v1_.resize(nc);
+  for (int c = 0; c < nc; ++c) {
+    u1_[c] = (v_old[c] * u_[c] + dt * (ru1_[c] + fu[c])) / m.volume[c];
+    v1_[c] = (v_old[c] * v_[c] + dt * (rv1_[c] + fv[c])) / m.volume[c];
+  }
+  momentum_rate(m, bc_, nu, rel, u1_, v1_, work_, ru2_, rv2_);
+  for (int c = 0; c < nc; ++c) {
+    u_[c] = (v_old[c] * u_[c] + dt * (0.5 * (ru1_[c] + ru2_[c]) + fu[c])) / m.volume[c];
+    v_[c] = (v_old[c] * v_[c] + dt * (0.5 * (rv1_[c] + rv2_[c]) + fv[c])) / m.volume[c];
+  }
+}
+
+// Backward Euler in delta form (implicit_momentum.hpp): the right-hand side
+// is the explicit Euler change of V u.
+void AleFlowSolver::implicit_predictor(double dt, const std::vector<double>& rel, const std::vector<double>& fu,
+                                       const std::vector<double>& fv, StepReport& report) {
+  const FvMesh& m = mesh_;
+  const int nc = m.cells();
+  const double nu = props_.kinematic_viscosity;
+  momentum_rate(m, bc_, nu, rel, u_, v_, work_, ru1_, rv1_);
+  for (int c = 0; c < nc; ++c) {
+    ru1_[c] = (v_old_[c] - m.volume[c]) * u_[c] + dt * (ru1_[c] + fu[c]);
+    rv1_[c] = (v_old_[c] - m.volume[c]) * v_[c] + dt * (rv1_[c] + fv[c]);
+  }
+  implicit_.assemble(m, nu, dt, rel);
+  ImplicitSolveReport r = implicit_.solve(ru1_, rv1_, u1_, v1_, props_.implicit_tolerance, props_.implicit_max_sweeps);
+  report.momentum_sweeps = r.sweeps;
+  for (int c = 0; c < nc; ++c) u_[c] += u1_[c], v_[c] += v1_[c];
 }
 
 double AleFlowSolver::stable_dt(double cfl, double extra_speed) const {

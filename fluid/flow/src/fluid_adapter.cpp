@@ -64,6 +64,8 @@ class AleFluidAdapter : public FluidAdapter {
     ids_.resid = r.series("/fluid/pressure_residual", "1", 0, "pressure residual / flux norm after the solve");
     ids_.div = r.series("/fluid/max_divergence", "1/s", 0, "max |sum of face fluxes| / V after the projection");
     ids_.cfl_dt = r.series("/fluid/stable_dt", "s", 0, "CFL-limited step the fluid proposed");
+    if (s_.flow.predictor == Predictor::Implicit)
+      ids_.sweeps = r.series("/fluid/momentum_sweeps", "1", 0, "Gauss-Seidel sweeps of the implicit predictor");
     r.write_attribute("/forces", "density_kg_m3", s_.flow.density);
     r.write_attribute("/forces", "reference_area_m2", area_);
     r.write_attribute("/forces", "reference_speed_m_s", s_.reference_speed_m_s);
@@ -135,6 +137,7 @@ class AleFluidAdapter : public FluidAdapter {
     r.append(ids_.cd, drag_coefficient());
     r.append(ids_.iters, report_.pressure_iterations), r.append(ids_.resid, report_.pressure_residual);
     r.append(ids_.div, report_.max_divergence), r.append(ids_.cfl_dt, last_dt_);
+    if (s_.flow.predictor == Predictor::Implicit) r.append(ids_.sweeps, report_.momentum_sweeps);
   }
 
   ProgressValues progress() const override {
@@ -207,7 +210,7 @@ class AleFluidAdapter : public FluidAdapter {
   }
 
   struct Ids {
-    Recorder::SeriesId dp, upper, lower, cfd_upper, cfd_lower, drag, pdrag, vdrag, cd, iters, resid, div, cfl_dt;
+    Recorder::SeriesId dp, upper, lower, cfd_upper, cfd_lower, drag, pdrag, vdrag, cd, iters, resid, div, cfl_dt, sweeps;
   };
 
   FluidSettings s_;

@@ -11,7 +11,16 @@ FluidSettings parse_fluid_settings(const Config& c) {
   s.flow.density = c.real_or("density_kg_m3", 1.225, Bounds::positive());
   s.flow.kinematic_viscosity = c.real_or("kinematic_viscosity_m2_s", 1.5e-5, Bounds::positive());
   s.flow.max_speed = c.real_or("max_speed_m_s", 1e3, Bounds::positive());
-  s.cfl = c.real_or("cfl", 0.5, {0.0, 2.0, true, false});
+  s.flow.predictor =
+      c.string_or("predictor", "heun", {"heun", "implicit"}) == "implicit" ? Predictor::Implicit : Predictor::Heun;
+  // Heun is stable to about CFL 1 (bounded to 0.5); the implicit predictor at any
+  // CFL number, with the accuracy of a first-order step of that size.
+  const bool implicit = s.flow.predictor == Predictor::Implicit;
+  s.cfl = c.real_or("cfl", 0.5, {0.0, implicit ? 50.0 : 2.0, true, false});
+  Config im = c.optional_section("implicit");
+  if (!implicit && c.has("implicit")) throw c.error("implicit", "applies to \"predictor\": \"implicit\" only");
+  s.flow.implicit_tolerance = im.real_or("tolerance", 1e-6, {0.0, 1e-1, true, false});
+  s.flow.implicit_max_sweeps = static_cast<int>(im.integer_or("max_sweeps", 200, 2, 100000));
   s.dt_max_s = c.real_or("dt_max_s", 1e300, Bounds::positive());
   if (c.has("reference_area_m2")) s.reference_area_m2 = c.real("reference_area_m2", Bounds::positive());
   s.reference_speed_m_s = c.real_or("reference_speed_m_s", 1.0, Bounds::positive());

@@ -56,12 +56,11 @@ struct Fluid {
 
 // As the implicit scheme runs: every step saves, attempts, restores and
 // repeats; the last repeat stands and the next step starts from it.
-TEST(FluidCheckpoint, RepeatedStepIsBitIdenticalToTheFirstAttempt) {
+void check_repeats(flow::Predictor predictor, double dt) {
   grid::GridSettings s;
   s.cells_around = 40, s.cells_out = 30, s.first_cell_m = 0.02, s.far_field_radius_m = 20;
   flow::FlowProperties p;
-  p.density = 1.225, p.kinematic_viscosity = 1.5e-5;
-  const double dt = 2e-4;
+  p.density = 1.225, p.kinematic_viscosity = 1.5e-5, p.predictor = predictor;
   Fluid f(s, shape(0, dt), p);
   for (int n = 1; n <= 4; ++n) {
     const grid::CGrid saved_grid = f.grid;
@@ -78,6 +77,11 @@ TEST(FluidCheckpoint, RepeatedStepIsBitIdenticalToTheFirstAttempt) {
     }
   }
 }
+
+TEST(FluidCheckpoint, RepeatedStepIsBitIdenticalToTheFirstAttempt) { check_repeats(flow::Predictor::Heun, 2e-4); }
+// The implicit predictor's operator is assembled in every step from the
+// step's own fluxes: nothing of an earlier attempt survives a restore.
+TEST(FluidCheckpoint, ImplicitPredictorRepeatsBitForBit) { check_repeats(flow::Predictor::Implicit, 2e-3); }
 
 // The same through the fluid participant (grid, flow, surface loads), driven as
 // the implicit scheme drives it.
@@ -111,7 +115,9 @@ TEST(FluidCheckpoint, ParticipantRepeatsItsLoadsBitForBit) {
     for (double speed : {-2.0, -3.0, -2.0}) {
       fluid->restore_checkpoint();
       fluid->advance(state(n, speed), t, dt);
-      if (speed == -2.0) EXPECT_EQ(fluid->loads().dp, first) << "step " << n;
+      if (speed == -2.0) {
+        EXPECT_EQ(fluid->loads().dp, first) << "step " << n;
+      }
     }
     fluid->record(n, t + dt);
     recorder.end_step();

@@ -84,12 +84,14 @@ TEST(GridMotion, SweptVolumesCloseEveryCell) {
 
 // Uniform axial flow (axisymmetric) or uniform oblique flow (planar) with
 // prescribed far-field values on every non-axis side.
-double uniform_flow_error(Geometry geo, PressureMethod method) {
+double uniform_flow_error(Geometry geo, PressureMethod method, Predictor predictor = Predictor::Heun,
+                          double cfl = 0.5) {
   const double U = geo == Geometry::Planar ? 0.7 : 0.0, V = 1.3;
   RandomMotion motion(11, 0.06);
   StructuredGrid base = rectangle(16, 14, 0.0, 1.0, 0.0, 1.0);
   FlowProperties props;
   props.density = 1.2, props.kinematic_viscosity = 0.01, props.pressure.method = method;
+  props.predictor = predictor;
   AleFlowSolver s(motion.at(base, 0.0, true), geo, props);
   for (int k = 0; k < 4; ++k) {
     BoundarySide& b = s.boundaries().sides[k];
@@ -101,7 +103,7 @@ double uniform_flow_error(Geometry geo, PressureMethod method) {
   s.initialise(std::vector<double>(nc, U), std::vector<double>(nc, V));
   double t = 0;
   for (int n = 0; n < 60; ++n) {
-    double dt = s.stable_dt(0.5);
+    double dt = s.stable_dt(cfl);
     t += dt;
     s.move_grid(motion.at(base, t, true));
     s.advance(dt);
@@ -121,6 +123,17 @@ TEST(GeometricConservationLaw, UniformFlowStaysUniformOnRandomlyMovingGrid) {
                   geo == Geometry::Planar ? "planar" : "axisymmetric", err);
       EXPECT_LT(err, 1e-12);
     }
+}
+
+// The implicit predictor at CFL 5: both sides of its system vanish for a
+// uniform field (implicit_momentum.hpp), so the GCL holds at any step.
+TEST(GeometricConservationLaw, ImplicitPredictorKeepsUniformFlowAtCfl5) {
+  for (Geometry geo : {Geometry::Axisymmetric, Geometry::Planar}) {
+    double err = uniform_flow_error(geo, PressureMethod::ConjugateGradientMultigrid, Predictor::Implicit, 5.0);
+    std::printf("GCL implicit CFL 5 %s: max deviation from uniform flow %.3e\n",
+                geo == Geometry::Planar ? "planar" : "axisymmetric", err);
+    EXPECT_LT(err, 1e-12);
+  }
 }
 
 }  // namespace

@@ -64,11 +64,12 @@ struct Errors {
   double u = 0, p = 0;
 };
 
-Errors run(int n) {
+Errors run(int n, Predictor predictor = Predictor::Heun, double cfl = 0.4) {
   FlowProperties props;
   props.density = kRho, props.kinematic_viscosity = kNu;
   props.pressure.method = PressureMethod::ConjugateGradientMultigrid;
   props.pressure.tolerance = 1e-11;
+  props.predictor = predictor;
   AleFlowSolver s(curved_grid(n, 0.0), Geometry::Axisymmetric, props);
   s.set_source(body_force);
   Boundaries& bc = s.boundaries();
@@ -89,7 +90,7 @@ Errors run(int n) {
   s.initialise(u0, v0);
   const double t_end = 0.4;  // started from the exact field, so any time will do
   while (s.time() < t_end - 1e-12) {
-    double dt = std::min(s.stable_dt(0.4), t_end - s.time());
+    double dt = std::min(s.stable_dt(cfl), t_end - s.time());
     s.move_grid(curved_grid(n, s.time() + dt));
     s.advance(dt);
     set_boundary();  // boundary faces stay put; kept general
@@ -111,6 +112,17 @@ TEST(ManufacturedSolution, CurvedMovingAxisymmetricGridSecondOrder) {
   Errors a = run(12), b = run(24), c = run(48);
   double ou = std::log2(b.u / c.u), op = std::log2(b.p / c.p);
   std::printf("MMS velocity L2 %.3e %.3e %.3e (orders %.2f %.2f); pressure L2 %.3e %.3e %.3e (orders %.2f %.2f)\n",
+              a.u, b.u, c.u, std::log2(a.u / b.u), ou, a.p, b.p, c.p, std::log2(a.p / b.p), op);
+  EXPECT_GE(ou, 1.8);
+  EXPECT_GE(op, 1.5);
+}
+
+// The same at CFL 2 with the implicit predictor: the time error of its larger
+// first-order steps must stay below the second-order spatial error.
+TEST(ManufacturedSolution, CurvedMovingAxisymmetricGridImplicitPredictorCfl2) {
+  Errors a = run(12, Predictor::Implicit, 2.0), b = run(24, Predictor::Implicit, 2.0), c = run(48, Predictor::Implicit, 2.0);
+  double ou = std::log2(b.u / c.u), op = std::log2(b.p / c.p);
+  std::printf("MMS implicit CFL 2: velocity L2 %.3e %.3e %.3e (orders %.2f %.2f); pressure L2 %.3e %.3e %.3e (orders %.2f %.2f)\n",
               a.u, b.u, c.u, std::log2(a.u / b.u), ou, a.p, b.p, c.p, std::log2(a.p / b.p), op);
   EXPECT_GE(ou, 1.8);
   EXPECT_GE(op, 1.5);

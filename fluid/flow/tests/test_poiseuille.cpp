@@ -19,11 +19,12 @@ struct Errors {
 };
 
 // Runs to a steady state; returns the velocity error relative to the peak velocity.
-Errors plane_poiseuille(int n) {
+Errors plane_poiseuille(int n, Predictor predictor, double cfl) {
   const double H = 1.0, L = 1.0, U = 1.0, nu = 0.5, rho = 1.0;
   FlowProperties props;
   props.density = rho, props.kinematic_viscosity = nu;
   props.pressure.method = PressureMethod::ConjugateGradientMultigrid;
+  props.predictor = predictor;
   AleFlowSolver s(testing::rectangle(n, n, 0.0, L, 0.0, H), Geometry::Planar, props);
   auto exact = [&](double y) { return 4 * U * y * (H - y) / (H * H); };
   Boundaries& bc = s.boundaries();
@@ -35,7 +36,7 @@ Errors plane_poiseuille(int n) {
   std::vector<double> u0(m.cells()), v0(m.cells(), 0.0);
   for (int c = 0; c < m.cells(); ++c) u0[c] = exact(m.yc[c]);
   s.initialise(u0, v0);
-  while (s.time() < 1.5 * H * H / nu) s.advance(s.stable_dt(0.5));
+  while (s.time() < 1.5 * H * H / nu) s.advance(s.stable_dt(cfl));
   Errors e;
   double vol = 0;
   for (int c = 0; c < m.cells(); ++c) {
@@ -51,11 +52,12 @@ Errors plane_poiseuille(int n) {
   return e;
 }
 
-Errors hagen_poiseuille(int n) {
+Errors hagen_poiseuille(int n, Predictor predictor, double cfl) {
   const double R = 1.0, L = 1.0, V = 1.0, nu = 0.5, rho = 1.0;
   FlowProperties props;
   props.density = rho, props.kinematic_viscosity = nu;
   props.pressure.method = PressureMethod::ConjugateGradientMultigrid;
+  props.predictor = predictor;
   AleFlowSolver s(testing::rectangle(n, n, 0.0, R, 0.0, L), Geometry::Axisymmetric, props);
   auto exact = [&](double r) { return 2 * V * (1 - r * r / (R * R)); };
   Boundaries& bc = s.boundaries();
@@ -68,7 +70,7 @@ Errors hagen_poiseuille(int n) {
   std::vector<double> u0(m.cells(), 0.0), v0(m.cells());
   for (int c = 0; c < m.cells(); ++c) v0[c] = exact(m.xc[c]);
   s.initialise(u0, v0);
-  while (s.time() < 1.0 * R * R / nu) s.advance(s.stable_dt(0.5));
+  while (s.time() < 1.0 * R * R / nu) s.advance(s.stable_dt(cfl));
   Errors e;
   double vol = 0;
   for (int c = 0; c < m.cells(); ++c) {
@@ -83,8 +85,9 @@ Errors hagen_poiseuille(int n) {
   return e;
 }
 
-void check_order(const char* name, Errors (*run)(int)) {
-  Errors coarse = run(8), mid = run(16), fine = run(32);
+void check_order(const char* name, Errors (*run)(int, Predictor, double), Predictor predictor = Predictor::Heun,
+                 double cfl = 0.5) {
+  Errors coarse = run(8, predictor, cfl), mid = run(16, predictor, cfl), fine = run(32, predictor, cfl);
   double order_l2 = std::log2(mid.l2 / fine.l2), order_inf = std::log2(mid.linf / fine.linf);
   std::printf("%s: L2 error %.3e %.3e %.3e (order %.2f), Linf %.3e %.3e %.3e (order %.2f), "
               "pressure gradient / exact %.5f %.5f %.5f\n",
@@ -98,6 +101,14 @@ void check_order(const char* name, Errors (*run)(int)) {
 
 TEST(Poiseuille, PlaneChannelSecondOrder) { check_order("plane Poiseuille", plane_poiseuille); }
 TEST(Poiseuille, HagenPoiseuillePipeSecondOrder) { check_order("Hagen-Poiseuille", hagen_poiseuille); }
+// The implicit predictor's steady state does not depend on its first-order
+// operator (deferred correction): the same profiles and orders at CFL 5.
+TEST(Poiseuille, PlaneChannelImplicitPredictorCfl5) {
+  check_order("plane Poiseuille, implicit CFL 5", plane_poiseuille, Predictor::Implicit, 5.0);
+}
+TEST(Poiseuille, HagenPoiseuillePipeImplicitPredictorCfl5) {
+  check_order("Hagen-Poiseuille, implicit CFL 5", hagen_poiseuille, Predictor::Implicit, 5.0);
+}
 
 }  // namespace
 }  // namespace cosim::flow

@@ -1,7 +1,7 @@
 // The ALE incompressible Navier–Stokes solver on a moving structured grid:
 // one time step is grid motion (swept volumes, GCL), momentum predictor
-// (explicit Heun / SSP-RK2 stages of momentum.hpp with the pressure of the
-// previous step), projection (projection.hpp) and the divergence guard.
+// (explicit Heun / SSP-RK2 stages of momentum.hpp, or backward Euler of
+// implicit_momentum.hpp, with the pressure of the previous step), projection (projection.hpp) and the divergence guard.
 //
 //   AleFlowSolver s(grid, Geometry::Axisymmetric, {rho, nu});
 //   s.boundaries()[Side::South].kind = BoundaryKind::Wall; ...
@@ -15,6 +15,7 @@
 
 #include "cosim/flow/boundary_conditions.hpp"
 #include "cosim/flow/fv_mesh.hpp"
+#include "cosim/flow/implicit_momentum.hpp"
 #include "cosim/flow/momentum.hpp"
 #include "cosim/flow/pressure_solver.hpp"
 
@@ -23,17 +24,26 @@
 
 namespace cosim::flow {
 
+// Momentum predictor: explicit Heun (SSP-RK2) stages, bounded for CFL <= 0.5,
+// or backward Euler with the first-order implicit operator of
+// implicit_momentum.hpp, for steps set by a few small cells.
+enum class Predictor { Heun, Implicit };
+
 struct FlowProperties {
   double density = 1.225;                 // [kg/m^3]
   double kinematic_viscosity = 1.5e-5;    // [m^2/s]
   double max_speed = 1e3;                 // divergence guard [m/s]
   PressureSolverSettings pressure;
+  Predictor predictor = Predictor::Heun;
+  double implicit_tolerance = 1e-6;       // Implicit: stop the sweeps at max |change| / max |du| below this
+  int implicit_max_sweeps = 200;
 };
 
 struct StepReport {
   int pressure_iterations = 0;
   double pressure_residual = 0.0;
   double max_divergence = 0.0;  // max |sum_f F_f| / V after the projection [1/s]
+  int momentum_sweeps = 0;      // implicit predictor: Gauss–Seidel sweeps (0 for Heun)
 };
 
 struct WallForce {
@@ -97,6 +107,10 @@ class AleFlowSolver {
  private:
   void project(double dt_over_rho, std::vector<double>& q, StepReport& report);
   void pressure_gradient();
+  void heun_predictor(double dt, const std::vector<double>& relative_flux, const std::vector<double>& fu,
+                      const std::vector<double>& fv);
+  void implicit_predictor(double dt, const std::vector<double>& relative_flux, const std::vector<double>& fu,
+                          const std::vector<double>& fv, StepReport& report);
 
   Geometry geometry_;
   FlowProperties props_;
@@ -113,6 +127,7 @@ class AleFlowSolver {
   long step_ = 0;
   // Work arrays.
   MomentumWorkspace work_;
+  ImplicitMomentum implicit_;
   std::vector<double> v_old_, ru1_, rv1_, ru2_, rv2_, u1_, v1_, faces_, div_, rhs_, gx_, gy_;
 };
 
