@@ -19,7 +19,8 @@ add_executable(cosim launcher/main.cpp launcher/launcher.cpp launcher/run_direct
 target_link_libraries(cosim PRIVATE cosim_coupler)
 
 if(COSIM_BUILD_TESTS)
-  add_executable(coupler_tests tests/test_mapping.cpp tests/test_participant.cpp tests/test_acceleration.cpp)
+  add_executable(coupler_tests tests/test_mapping.cpp tests/test_participant.cpp tests/test_acceleration.cpp
+                              tests/test_coupling_settings.cpp)
   target_link_libraries(coupler_tests PRIVATE cosim_coupler GTest::gtest_main Threads::Threads)
   gtest_discover_tests(coupler_tests)
 endif()

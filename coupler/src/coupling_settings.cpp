@@ -53,9 +53,9 @@ CouplingSettings CouplingSettings::parse(const Config& c) {
   s.host = c.string_or("host", s.host);
   s.timeout = c.real_or("timeout_s", s.timeout, Bounds::positive());
   s.handshake_timeout = c.real_or("handshake_timeout_s", s.handshake_timeout, Bounds::positive());
-  if (c.has("implicit") && s.scheme != "implicit")
-    throw c.error("implicit", "applies only with coupling.scheme \"implicit\"");
-  if (s.scheme == "implicit") s.implicit = parse_implicit(c.optional_section("implicit"));
+  // Read and checked with either scheme (used by "implicit" only), so that a
+  // case switches scheme with one --set coupling.scheme=....
+  s.implicit = parse_implicit(c.optional_section("implicit"));
   if (c.has("added_mass")) {
     if (s.scheme != "explicit") throw c.error("added_mass", "applies only with coupling.scheme \"explicit\"");
     s.added_mass = parse_added_mass(c.section("added_mass"));

@@ -17,8 +17,8 @@ FluidSettings parse_fluid_settings(const Config& c) {
   // CFL number, with the accuracy of a first-order step of that size.
   const bool implicit = s.flow.predictor == Predictor::Implicit;
   s.cfl = c.real_or("cfl", 0.5, {0.0, implicit ? 50.0 : 2.0, true, false});
+  // Read (and checked) with either predictor, so that a case can switch with one --set.
   Config im = c.optional_section("implicit");
-  if (!implicit && c.has("implicit")) throw c.error("implicit", "applies to \"predictor\": \"implicit\" only");
   s.flow.implicit_tolerance = im.real_or("tolerance", 1e-6, {0.0, 1e-1, true, false});
   s.flow.implicit_max_sweeps = static_cast<int>(im.integer_or("max_sweeps", 200, 2, 100000));
   s.dt_max_s = c.real_or("dt_max_s", 1e300, Bounds::positive());

@@ -1,0 +1,59 @@
+// The "fluid" section's predictor keys (fluid_settings.hpp, docs/fluid.md):
+// defaults, the CFL bound of each predictor, and errors that name the key.
+#include "cosim/config.hpp"
+#include "cosim/flow/fluid_settings.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+using namespace cosim;
+
+namespace {
+
+const char* kGrid = R"("grid": {"cells_around": 40, "cells_out": 30})";
+
+flow::FluidSettings parse(const std::string& keys) {
+  const std::string text = std::string(R"({"fluid": {)") + keys + (keys.empty() ? "" : ", ") + kGrid + "}}";
+  return flow::parse_fluid_settings(Config::from_json(nlohmann::json::parse(text)).section("fluid"));
+}
+
+std::string error_path(const std::string& keys) {
+  try {
+    parse(keys);
+  } catch (const ConfigError& e) {
+    return e.path();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST(FluidSettings, HeunIsTheDefaultPredictor) {
+  flow::FluidSettings s = parse("");
+  EXPECT_EQ(s.flow.predictor, flow::Predictor::Heun);
+  EXPECT_DOUBLE_EQ(s.cfl, 0.5);
+}
+
+TEST(FluidSettings, ImplicitPredictorTakesLargeCflNumbers) {
+  flow::FluidSettings s = parse(R"("predictor": "implicit", "cfl": 10, "implicit": {"tolerance": 1e-3})");
+  EXPECT_EQ(s.flow.predictor, flow::Predictor::Implicit);
+  EXPECT_DOUBLE_EQ(s.cfl, 10.0);
+  EXPECT_DOUBLE_EQ(s.flow.implicit_tolerance, 1e-3);
+  EXPECT_EQ(s.flow.implicit_max_sweeps, 200);
+}
+
+TEST(FluidSettings, ErrorsNameTheKey) {
+  EXPECT_EQ(error_path(R"("cfl": 10)"), "fluid.cfl");  // beyond Heun's bound of 2
+  EXPECT_EQ(error_path(R"("predictor": "implicit", "cfl": 60)"), "fluid.cfl");
+  EXPECT_EQ(error_path(R"("predictor": "explicit")"), "fluid.predictor");
+  EXPECT_EQ(error_path(R"("predictor": "implicit", "implicit": {"tolerance": 2})"), "fluid.implicit.tolerance");
+  EXPECT_EQ(error_path(R"("predictor": "implicit", "implicit": {"max_sweeps": 1})"), "fluid.implicit.max_sweeps");
+}
+
+// The implicit section is read with either predictor, so that a case file
+// written for one switches with a single --set fluid.predictor=...
+TEST(FluidSettings, ImplicitSectionIsCheckedWithHeunToo) {
+  EXPECT_EQ(parse(R"("predictor": "heun", "implicit": {"tolerance": 1e-3})").flow.predictor, flow::Predictor::Heun);
+  EXPECT_EQ(error_path(R"("predictor": "heun", "implicit": {"tolerance": -1})"), "fluid.implicit.tolerance");
+}
