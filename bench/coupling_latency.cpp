@@ -9,6 +9,11 @@
 // blocks, so that both see the same load on a shared machine.
 //
 //   build/bin/bench/coupling_latency [round_trips=20000]
+//
+// BENCH_WORK_S=F,S makes each side compute (busy) for F (fluid) and S
+// (structure) seconds before each of its sends, as the solvers do in a run
+// (the C-9: 3e-3,1.3e-3); the structure's part is subtracted from the round
+// trip, so what is printed is still the cost of the two messages.
 #include "cosim/coupling_scheme.hpp"
 #include "cosim/participant.hpp"
 
@@ -19,7 +24,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -30,6 +37,19 @@ namespace {
 
 constexpr int kNodes = 25;
 constexpr int kBlock = 250;  // round trips per block; raw and coupled blocks alternate
+
+double work_fluid = 0.0, work_structure = 0.0;  // BENCH_WORK_S [s]
+volatile double work_sink = 0.0;
+
+// Computes for `seconds` (a stand-in for a solver step between two messages).
+void busy(double seconds) {
+  if (seconds <= 0) return;
+  const auto until = Clock::now() + std::chrono::duration<double>(seconds);
+  double x = 1.0;
+  while (Clock::now() < until)
+    for (int i = 0; i < 64; ++i) x = std::sqrt(x + 1.0);
+  work_sink = x;
+}
 
 double median(std::vector<double> v) {
   std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
@@ -88,10 +108,12 @@ void echo_side(const std::string& raw_endpoint, const std::string& coupled_endpo
       if (b % 2 == 0) {
         std::vector<zmq::message_t> in;
         (void)zmq::recv_multipart(raw, std::back_inserter(in));
+        busy(work_structure);
         zmq::send_multipart(raw, copy(state_frames));
       } else {
         proto::Message loads = link.receive_step({proto::MessageType::Loads}, step, t, -1.0);
         t += loads.dt;
+        busy(work_structure);
         link.send(state_message(++step, t, loads.dt, s));
       }
     }
@@ -116,6 +138,7 @@ void measure(const std::string& name, const std::string& raw_endpoint, const std
   double t = 0, dt = 1e-4;
   for (int b = 0; b < blocks; ++b)
     for (int k = 0; k < kBlock; ++k) {
+      busy(work_fluid);
       auto t0 = Clock::now();
       if (b % 2 == 0) {
         zmq::send_multipart(raw, copy(loads_frames));
@@ -128,7 +151,7 @@ void measure(const std::string& name, const std::string& raw_endpoint, const std
         ++step;
         t += dt;
       }
-      double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+      double elapsed = std::chrono::duration<double>(Clock::now() - t0).count() - work_structure;
       if (b >= 2) (b % 2 == 0 ? raw_times : coupled_times).push_back(elapsed);  // first pair: warm-up
     }
   waitpid(child, nullptr, 0);
@@ -140,6 +163,14 @@ void measure(const std::string& name, const std::string& raw_endpoint, const std
 
 int main(int argc, char** argv) {
   int round_trips = argc > 1 ? std::max(2 * kBlock, std::atoi(argv[1])) : 20000;
+  if (const char* w = std::getenv("BENCH_WORK_S")) {
+    if (std::sscanf(w, "%lf,%lf", &work_fluid, &work_structure) != 2 || work_fluid < 0 || work_structure < 0) {
+      std::fprintf(stderr, "coupling_latency: BENCH_WORK_S must be F,S (seconds, >= 0), got '%s'\n", w);
+      return 2;
+    }
+    std::printf("each side computes %.3g s (fluid) and %.3g s (structure) before each send\n", work_fluid,
+                work_structure);
+  }
   std::string ipc = "ipc:///tmp/cosim-bench-" + std::to_string(getpid());
   int port = 20000 + getpid() % 20000;
   std::printf("coupling_latency: %d round trips of a %d-node coupling step each way, median, raw and coupled "
