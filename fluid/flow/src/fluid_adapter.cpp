@@ -91,7 +91,7 @@ class AleFluidAdapter : public FluidAdapter {
       if (s_.polar_grid)
         make_polar(Meridian{next.x, next.y});
       else
-        grid_.update(Meridian{next.x, next.y}, next.payload_position);
+        count_grid_update(grid_.update(Meridian{next.x, next.y}, next.payload_position));
       check_grid(step_ + 1);
       solver_->move_grid(grid());
       set_wall_velocity(next);
@@ -147,9 +147,20 @@ class AleFluidAdapter : public FluidAdapter {
   void finish() override {
     if (solver_) write_pending_snapshot();
     if (recorder_) recorder_->flush();
+    if (unconverged_updates_ > 0)
+      log::info("fluid: " + std::to_string(unconverged_updates_) + " of " + std::to_string(grid_updates_) +
+                " grid updates stopped at grid.max_update_iterations before grid.tolerance (the grids were used: "
+                "none folded)");
   }
 
  private:
+  // An update that stops at its sweep limit leaves a valid, unfolded grid (checked
+  // every step) that is only less smooth; counted and reported at the end.
+  void count_grid_update(const grid::SolveReport& r) {
+    ++grid_updates_;
+    if (!r.converged) ++unconverged_updates_;
+  }
+
   struct Checkpoint {
     grid::CGrid grid;
     StructuredGrid polar;
@@ -228,6 +239,7 @@ class AleFluidAdapter : public FluidAdapter {
   double t_ = 0, area_ = 1, drag_ = 0, pdrag_ = 0, last_dt_ = 0;
   long step_ = 0;
   std::size_t next_snapshot_ = 0;
+  long grid_updates_ = 0, unconverged_updates_ = 0;  // every attempt, repeated steps included
   bool snapshot_pending_ = false;
   std::unique_ptr<Checkpoint> checkpoint_;
 };
