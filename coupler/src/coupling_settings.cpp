@@ -53,6 +53,7 @@ CouplingSettings CouplingSettings::parse(const Config& c) {
   s.host = c.string_or("host", s.host);
   s.timeout = c.real_or("timeout_s", s.timeout, Bounds::positive());
   s.handshake_timeout = c.real_or("handshake_timeout_s", s.handshake_timeout, Bounds::positive());
+  s.spin_wait = c.real_or("spin_wait_s", s.spin_wait, Bounds::closed(0.0, 1.0));
   // Read and checked with either scheme (used by "implicit" only), so that a
   // case switches scheme with one --set coupling.scheme=....
   s.implicit = parse_implicit(c.optional_section("implicit"));

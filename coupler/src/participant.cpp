@@ -10,6 +10,7 @@
 #include <cstring>
 #include <cmath>
 #include <sstream>
+#include <thread>
 
 namespace cosim {
 
@@ -136,12 +137,30 @@ bool Participant::peer_disconnected() {
   return lost;
 }
 
+// Polls without blocking for at most `seconds`, yielding the core between
+// polls (so that the I/O threads and any other job run); returns early on a
+// message or a signal. The blocking wait that follows then finds it at once.
+void Participant::spin_until_readable(zmq::pollitem_t& item, double seconds) {
+  if (!(seconds > 0)) return;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < until && !interrupted()) {
+    try {
+      zmq::poll(&item, 1, std::chrono::milliseconds(0));
+    } catch (const zmq::error_t&) {
+      return;  // the blocking loop reports it
+    }
+    if (item.revents & ZMQ_POLLIN) return;
+    std::this_thread::yield();
+  }
+}
+
 Message Participant::receive_any(double timeout, const Describe& what) {
   using clock = std::chrono::steady_clock;
   auto deadline = clock::now() + std::chrono::duration<double>(timeout);
   // Only the data socket is polled (the common case, a reply on its way, costs
   // one poll); the monitor is looked at between slices of at most 100 ms.
   zmq::pollitem_t items[] = {{socket_.handle(), 0, ZMQ_POLLIN, 0}};
+  spin_until_readable(items[0], std::min(options_.spin_wait, timeout));
   for (;;) {
     if (interrupted()) fail(ErrorCode::Interrupted, "stopped by signal while waiting for " + what());
     auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - clock::now()).count();

@@ -107,6 +107,7 @@ int participant_main(int argc, char** argv, const std::string& program, Role rol
     options.name = program;
     options.timeout = coupling.timeout;
     options.handshake_timeout = coupling.handshake_timeout;
+    options.spin_wait = coupling.spin_wait;
     Participant link(options);
     try {
       const auto started = scheme_detail::Clock::now();

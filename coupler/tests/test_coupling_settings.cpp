@@ -44,3 +44,10 @@ TEST(CouplingSettings, AddedMassWithTheImplicitSchemeIsAnError) {
   EXPECT_TRUE(s.added_mass.enabled);
   EXPECT_NEAR(s.added_mass.mass_per_area, 8 * 1.225 * 1.5 / (3 * M_PI), 1e-12);
 }
+
+TEST(CouplingSettings, SpinWaitIsBetweenZeroAndOneSecond) {
+  EXPECT_DOUBLE_EQ(parse(R"({})").spin_wait, 0.0);
+  EXPECT_DOUBLE_EQ(parse(R"({"spin_wait_s": 0.02})").spin_wait, 0.02);
+  EXPECT_EQ(error_path(R"({"spin_wait_s": 2})"), "coupling.spin_wait_s");
+  EXPECT_EQ(error_path(R"({"spin_wait_s": -0.1})"), "coupling.spin_wait_s");
+}

@@ -150,3 +150,30 @@ TEST(Participant, SameTimeTolerance) {
   EXPECT_FALSE(same_time(1.0, 1.0 + 1e-6));
   EXPECT_TRUE(same_time(0.0, 1e-10));
 }
+
+// coupling.spin_wait_s: a message that arrives while the receiver polls is
+// taken as it would be by the blocking wait, and the timeout still holds.
+TEST(Participant, SpinWaitReceivesAndStillTimesOut) {
+  std::string ep = endpoint();
+  ParticipantOptions fo = options(Role::Fluid, ep);
+  fo.spin_wait = 0.5;
+  Participant fluid(fo);
+  auto structure_side = std::async(std::launch::async, [&] {
+    ParticipantOptions so = options(Role::Structure, ep);
+    so.spin_wait = 0.5;
+    Participant s(so);
+    long n = s.handshake(25);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));  // arrives during the fluid's spin
+    s.send(state_message(0, 0.0, 0.0, state(25)));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // then stays silent past the timeout
+    return n;
+  });
+  EXPECT_EQ(fluid.handshake(0), 25);
+  EXPECT_EQ(state_from_message(fluid.receive_step({MessageType::State}, 0, 0.0, 0.0)).v[3], -1.0);
+  auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(code_of([&] { fluid.receive_step({MessageType::State}, 1, 0.0, 0.0); }), ErrorCode::Timeout);
+  double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_GE(waited, 0.95);
+  EXPECT_LT(waited, 1.5);
+  EXPECT_EQ(structure_side.get(), 25);
+}

@@ -43,6 +43,10 @@ struct ParticipantOptions {
   std::string name;              // program name, shown to the peer
   double timeout = 60.0;         // [s] per receive once running
   double handshake_timeout = 30.0;  // [s] for HELLO/ACCEPT
+  // [s] before blocking on a receive, poll the socket for this long (yielding
+  // the core between polls): a process that blocks for the peer's solve pays
+  // the wake-up of its own thread on every message (coupling.spin_wait_s).
+  double spin_wait = 0.0;
 };
 
 class Participant {
@@ -81,6 +85,7 @@ class Participant {
   // so that the common path builds no strings.
   using Describe = std::function<std::string()>;
   proto::Message receive_any(double timeout, const Describe& what);
+  void spin_until_readable(zmq::pollitem_t& item, double seconds);
   proto::Message receive_checked(std::initializer_list<proto::MessageType> allowed, const Describe& what);
   bool peer_disconnected();
 
