@@ -7,7 +7,7 @@
 namespace cosim::flow {
 
 void ImplicitMomentum::assemble(const FvMesh& m, double nu, double dt, const std::vector<double>& mflux) {
-  mesh_ = &m, ni_ = m.ni, nj_ = m.nj;
+  mesh_ = &m;
   const int nc = m.cells(), nf = m.faces();
   diag_v_ = m.volume;
   to_minus_.assign(nf, 0.0), to_plus_.assign(nf, 0.0);
@@ -35,34 +35,34 @@ void ImplicitMomentum::assemble(const FvMesh& m, double nu, double dt, const std
 double ImplicitMomentum::relax_line(int i, const std::vector<double>& ru, const std::vector<double>& rv,
                                     std::vector<double>& du, std::vector<double>& dv) const {
   const FvMesh& m = *mesh_;
-  const int base = m.cell(i, 0);
+  const int ni = m.ni, nj = m.nj, base = m.cell(i, 0);
   double* cu = scratch_.data();
-  double* cv = cu + nj_;
-  double* xu = cv + nj_;
-  double* xv = xu + nj_;
+  double* cv = cu + nj;
+  double* xu = cv + nj;
+  double* xv = xu + nj;
   // Forward elimination of  d_j x_j - lower_j x_(j-1) - upper_j x_(j+1) = rhs_j.
-  double prev_cu = 0, prev_cv = 0, prev_xu = 0, prev_xv = 0;
-  for (int j = 0; j < nj_; ++j) {
+  for (int j = 0; j < nj; ++j) {
     const int c = base + j;
     double su = ru[c], sv = rv[c];
     if (i > 0) {
       const double w = to_plus_[m.xi_face(i, j)];
-      su += w * du[c - nj_], sv += w * dv[c - nj_];
+      su += w * du[c - nj], sv += w * dv[c - nj];
     }
-    if (i < ni_ - 1) {
+    if (i < ni - 1) {
       const double w = to_minus_[m.xi_face(i + 1, j)];
-      su += w * du[c + nj_], sv += w * dv[c + nj_];
+      su += w * du[c + nj], sv += w * dv[c + nj];
     }
     const double lower = j > 0 ? to_plus_[m.eta_face(i, j)] : 0.0;
-    const double upper = j < nj_ - 1 ? to_minus_[m.eta_face(i, j + 1)] : 0.0;
-    const double bu = diag_u_[c] - lower * prev_cu, bv = diag_v_[c] - lower * prev_cv;
+    const double upper = j < nj - 1 ? to_minus_[m.eta_face(i, j + 1)] : 0.0;
+    const double cu_prev = j > 0 ? cu[j - 1] : 0.0, cv_prev = j > 0 ? cv[j - 1] : 0.0;
+    const double xu_prev = j > 0 ? xu[j - 1] : 0.0, xv_prev = j > 0 ? xv[j - 1] : 0.0;
+    const double bu = diag_u_[c] - lower * cu_prev, bv = diag_v_[c] - lower * cv_prev;
     cu[j] = upper / bu, cv[j] = upper / bv;
-    xu[j] = (su + lower * prev_xu) / bu, xv[j] = (sv + lower * prev_xv) / bv;
-    prev_cu = cu[j], prev_cv = cv[j], prev_xu = xu[j], prev_xv = xv[j];
+    xu[j] = (su + lower * xu_prev) / bu, xv[j] = (sv + lower * xv_prev) / bv;
   }
   double change = 0;
-  for (int j = nj_ - 1; j >= 0; --j) {
-    if (j < nj_ - 1) xu[j] += cu[j] * xu[j + 1], xv[j] += cv[j] * xv[j + 1];
+  for (int j = nj - 1; j >= 0; --j) {
+    if (j < nj - 1) xu[j] += cu[j] * xu[j + 1], xv[j] += cv[j] * xv[j + 1];
     const int c = base + j;
     change = std::max(change, std::max(std::abs(xu[j] - du[c]), std::abs(xv[j] - dv[c])));
     du[c] = xu[j], dv[c] = xv[j];
@@ -73,17 +73,17 @@ double ImplicitMomentum::relax_line(int i, const std::vector<double>& ru, const 
 ImplicitSolveReport ImplicitMomentum::solve(const std::vector<double>& ru, const std::vector<double>& rv,
                                             std::vector<double>& du, std::vector<double>& dv, double tolerance,
                                             int max_sweeps) const {
-  const int nc = ni_ * nj_;
+  const int ni = mesh_->ni, nc = mesh_->cells();
   du.assign(nc, 0.0), dv.assign(nc, 0.0);
   ImplicitSolveReport report;
-  scratch_.resize(4 * nj_);
+  scratch_.resize(4 * mesh_->nj);
   // Symmetric line sweeps (i forward, then backward): a first-order upwind
   // operator is solved exactly by one sweep along the flow, and the flow
   // around the canopy runs both ways in i.
   while (report.sweeps < max_sweeps) {
     double change = 0;
-    for (int i = 0; i < ni_; ++i) change = std::max(change, relax_line(i, ru, rv, du, dv));
-    for (int i = ni_ - 1; i >= 0; --i) change = std::max(change, relax_line(i, ru, rv, du, dv));
+    for (int i = 0; i < ni; ++i) change = std::max(change, relax_line(i, ru, rv, du, dv));
+    for (int i = ni - 1; i >= 0; --i) change = std::max(change, relax_line(i, ru, rv, du, dv));
     report.sweeps += 2;
     double size = 0;
     for (int c = 0; c < nc; ++c) size = std::max(size, std::max(std::abs(du[c]), std::abs(dv[c])));

@@ -1,7 +1,8 @@
 // The ALE incompressible Navier–Stokes solver on a moving structured grid:
 // one time step is grid motion (swept volumes, GCL), momentum predictor
 // (explicit Heun / SSP-RK2 stages of momentum.hpp, or backward Euler of
-// implicit_momentum.hpp, with the pressure of the previous step), projection (projection.hpp) and the divergence guard.
+// implicit_momentum.hpp, with the pressure of the previous step), projection
+// (projection.hpp) and the divergence guard.
 //
 //   AleFlowSolver s(grid, Geometry::Axisymmetric, {rho, nu});
 //   s.boundaries()[Side::South].kind = BoundaryKind::Wall; ...

@@ -40,8 +40,7 @@ class ImplicitMomentum {
   double relax_line(int i, const std::vector<double>& ru, const std::vector<double>& rv, std::vector<double>& du,
                     std::vector<double>& dv) const;
 
-  int ni_ = 0, nj_ = 0;
-  const FvMesh* mesh_ = nullptr;
+  const FvMesh* mesh_ = nullptr;  // the mesh of the last assemble()
   std::vector<double> diag_u_, diag_v_;  // the radial diagonal carries the hoop term as well
   // Per face: the weight of the plus cell in the minus cell's row (to_minus) and
   // of the minus cell in the plus cell's row (to_plus), both >= 0.
