@@ -56,7 +56,7 @@ struct Fluid {
 
 // As the implicit scheme runs: every step saves, attempts, restores and
 // repeats; the last repeat stands and the next step starts from it.
-void check_repeats(flow::Predictor predictor, double dt) {
+static void check_repeats(flow::Predictor predictor, double dt) {
   grid::GridSettings s;
   s.cells_around = 40, s.cells_out = 30, s.first_cell_m = 0.02, s.far_field_radius_m = 20;
   flow::FlowProperties p;
