@@ -4,6 +4,7 @@
 # (Lagrange interpolation along arc length, used by the grid, the fluid and a stub).
 add_library(cosim_common
   src/config.cpp
+  src/key_spellings.cpp
   src/air.cpp
   src/air_settings.cpp
   src/standard_atmosphere.cpp

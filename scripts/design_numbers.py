@@ -33,6 +33,8 @@ import os
 import h5py
 import numpy as np
 
+from run_air import case_key
+
 KNACKE_FLAT_CIRCULAR = {"cd0": (0.75, 0.80), "dp_d0": (0.64, 0.70), "cx": 1.7, "n": 8.0}
 
 
@@ -74,7 +76,7 @@ def design_numbers(run_dir):
         v = np.array(f["/payload/velocity"])
         cx = np.array(f["/structure/canopy/x"])
         mass = float(np.array(f["/structure/model/node_mass"]).sum() * st.get("gores", 28))
-        gravity = float(st.get("gravity_m_per_s2", 9.80665))
+        gravity = float(case_key(st, "gravity_m_per_s2", 9.80665))
     rho = None
     fluid_file = os.path.join(run_dir, "fluid.h5")
     if os.path.exists(fluid_file):
@@ -82,11 +84,11 @@ def design_numbers(run_dir):
             if "/forces" in f and "density_kg_m3" in f["/forces"].attrs:
                 rho = float(f["/forces"].attrs["density_kg_m3"])
     if rho is None:
-        rho = float(case.get("fluid", {}).get("density_kg_m3", 1.225))
+        rho = float(case_key(case.get("fluid", {}), "density_kg_per_m3", 1.225))
     n = min(len(t), len(force), len(cx))
     t, force, v, cx = t[:n], force[:n], v[:n], cx[:n]
     towed = st.get("support") == "towed"
-    speed = abs(float(st.get("tow_velocity_m_s", st.get("initial_velocity_m_s", 0.0))))
+    speed = abs(float(case_key(st, "tow_velocity_m_per_s", case_key(st, "initial_velocity_m_per_s", 0.0))))
     dp = 2.0 * cx.max(axis=1)
     out = {"constructed_area_m2": s0, "system_mass_kg": mass, "air_density_kg_m3": rho,
            "speed_at_line_stretch_m_s": speed}

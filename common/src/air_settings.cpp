@@ -12,8 +12,8 @@ namespace cosim {
 namespace {
 
 constexpr const char* kDefaultSource = "default: standard sea level";
-constexpr const char* kDensity = "density_kg_m3";
-constexpr const char* kKinematic = "kinematic_viscosity_m2_s";
+constexpr const char* kDensity = "density_kg_per_m3";
+constexpr const char* kKinematic = "kinematic_viscosity_m2_per_s";
 constexpr const char* kDynamic = "dynamic_viscosity_pa_s";
 
 // Two values given for the same air agree when they are equal to 9 digits: a

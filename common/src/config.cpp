@@ -1,5 +1,8 @@
 #include "cosim/config.hpp"
 
+#include "cosim/key_spellings.hpp"
+#include "cosim/log.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -221,18 +224,39 @@ void apply_override(nlohmann::json& document, const std::string& assignment) {
 }
 
 const nlohmann::json* Config::lookup(const std::string& key) const {
-  shared_->asked.insert(path_of(key));
-  auto it = node_->find(key);
+  const std::string written = spelled(key);
+  shared_->asked.insert(join(path_, key));
+  shared_->asked.insert(join(path_, written));
+  auto it = node_->find(written);
   return it == node_->end() ? nullptr : &*it;
 }
 
-std::string Config::path_of(const std::string& key) const { return join(path_, key); }
+// The key as the case file writes it: `key`, or its deprecated spelling when
+// only that is given (key_spellings.hpp). Both at once are refused, since they
+// could disagree.
+std::string Config::spelled(const std::string& key) const {
+  if (!node_->is_object() || node_->contains(key)) {
+    const std::string old = deprecated_spelling(key);
+    if (!old.empty() && node_->is_object() && node_->contains(old))
+      throw ConfigError(join(path_, old), "given together with its current spelling " + join(path_, key) +
+                                              "; remove the deprecated " + old);
+    return key;
+  }
+  const std::string old = deprecated_spelling(key);
+  if (old.empty() || !node_->contains(old)) return key;
+  const std::string path = join(path_, old);
+  if (shared_->warned.insert(path).second)
+    log::warn(path + " is deprecated: write " + join(path_, key) + " (units are spelled with _per_, docs/case-file.md)");
+  return old;
+}
+
+std::string Config::path_of(const std::string& key) const { return join(path_, spelled(key)); }
 
 ConfigError Config::error(const std::string& key, const std::string& what) const {
   return ConfigError(path_of(key), what);
 }
 
-bool Config::has(const std::string& key) const { return node_->contains(key); }
+bool Config::has(const std::string& key) const { return node_->contains(spelled(key)); }
 
 Config Config::section(const std::string& key) const {
   const nlohmann::json* j = lookup(key);

@@ -54,12 +54,12 @@ TEST(AirSection, AltitudeIsTheStandardAtmosphere) {
 }
 
 TEST(AirSection, DensityWithEitherViscosity) {
-  const CaseAir k = CaseAir::parse(parse(R"({"air": {"density_kg_m3": 1.225, "kinematic_viscosity_m2_s": 1.5e-5}})"));
+  const CaseAir k = CaseAir::parse(parse(R"({"air": {"density_kg_per_m3": 1.225, "kinematic_viscosity_m2_per_s": 1.5e-5}})"));
   EXPECT_EQ(k.air.density, 1.225);
   EXPECT_EQ(k.air.kinematic_viscosity, 1.5e-5);
   EXPECT_DOUBLE_EQ(k.air.dynamic_viscosity, 1.225 * 1.5e-5);
   EXPECT_FALSE(k.air.altitude.has_value());
-  const CaseAir d = CaseAir::parse(parse(R"({"air": {"density_kg_m3": 1.0, "dynamic_viscosity_pa_s": 2e-5}})"));
+  const CaseAir d = CaseAir::parse(parse(R"({"air": {"density_kg_per_m3": 1.0, "dynamic_viscosity_pa_s": 2e-5}})"));
   EXPECT_EQ(d.air.dynamic_viscosity, 2e-5);
   EXPECT_DOUBLE_EQ(d.air.kinematic_viscosity, 2e-5);
   EXPECT_EQ(d.viscosity_source, "air.dynamic_viscosity_pa_s");
@@ -76,25 +76,25 @@ TEST(AirSection, ErrorsNameThePath) {
   EXPECT_EQ(error_path(R"({"air": {"altitude_m": 90000}})"), "air.altitude_m");
   EXPECT_EQ(error_path(R"({"air": {"altitude_m": -6000}})"), "air.altitude_m");
   EXPECT_EQ(error_path(R"({"air": {"altitude_m": "high"}})"), "air.altitude_m");
-  EXPECT_EQ(error_path(R"({"air": {"altitude_m": 3000, "density_kg_m3": 1.0}})"), "air.density_kg_m3");
-  EXPECT_EQ(error_path(R"({"air": {"altitude_m": 3000, "kinematic_viscosity_m2_s": 1e-5}})"),
-            "air.kinematic_viscosity_m2_s");
-  EXPECT_EQ(error_path(R"({"air": {"density_kg_m3": 1.0}})"), "air.kinematic_viscosity_m2_s");
-  EXPECT_EQ(error_path(R"({"air": {"kinematic_viscosity_m2_s": 1e-5}})"), "air.density_kg_m3");
-  EXPECT_EQ(error_path(R"({"air": {"density_kg_m3": 1, "kinematic_viscosity_m2_s": 1e-5, "dynamic_viscosity_pa_s": 1e-5}})"),
+  EXPECT_EQ(error_path(R"({"air": {"altitude_m": 3000, "density_kg_per_m3": 1.0}})"), "air.density_kg_per_m3");
+  EXPECT_EQ(error_path(R"({"air": {"altitude_m": 3000, "kinematic_viscosity_m2_per_s": 1e-5}})"),
+            "air.kinematic_viscosity_m2_per_s");
+  EXPECT_EQ(error_path(R"({"air": {"density_kg_per_m3": 1.0}})"), "air.kinematic_viscosity_m2_per_s");
+  EXPECT_EQ(error_path(R"({"air": {"kinematic_viscosity_m2_per_s": 1e-5}})"), "air.density_kg_per_m3");
+  EXPECT_EQ(error_path(R"({"air": {"density_kg_per_m3": 1, "kinematic_viscosity_m2_per_s": 1e-5, "dynamic_viscosity_pa_s": 1e-5}})"),
             "air.dynamic_viscosity_pa_s");
-  EXPECT_EQ(error_path(R"({"air": {"density_kg_m3": -1, "kinematic_viscosity_m2_s": 1e-5}})"), "air.density_kg_m3");
+  EXPECT_EQ(error_path(R"({"air": {"density_kg_per_m3": -1, "kinematic_viscosity_m2_per_s": 1e-5}})"), "air.density_kg_per_m3");
   EXPECT_EQ(error_path(R"({"air": {"altitude_m": 3000, "temperature_k": 270}})"), "air.temperature_k");
-  EXPECT_EQ(error_path(R"({"air": {}})"), "air.density_kg_m3");
+  EXPECT_EQ(error_path(R"({"air": {}})"), "air.density_kg_per_m3");
   EXPECT_EQ(error_path(R"({"air": 3000})"), "air");
 }
 
 TEST(ParticipantAir, DeprecatedKeyWithoutAirSectionIsUsed) {
-  const Config root = parse(R"({"fluid": {"density_kg_m3": 1.0, "kinematic_viscosity_m2_s": 0.01}})");
+  const Config root = parse(R"({"fluid": {"density_kg_per_m3": 1.0, "kinematic_viscosity_m2_per_s": 0.01}})");
   ParticipantAir air(CaseAir::parse(root));
-  EXPECT_EQ(air.density(root.section("fluid"), "density_kg_m3"), 1.0);
-  EXPECT_EQ(air.kinematic_viscosity(root.section("fluid"), "kinematic_viscosity_m2_s", 1.5e-5), 0.01);
-  EXPECT_EQ(air.report()["density_kg_m3"]["from"], "fluid.density_kg_m3");
+  EXPECT_EQ(air.density(root.section("fluid"), "density_kg_per_m3"), 1.0);
+  EXPECT_EQ(air.kinematic_viscosity(root.section("fluid"), "kinematic_viscosity_m2_per_s", 1.5e-5), 0.01);
+  EXPECT_EQ(air.report()["density_kg_per_m3"]["from"], "fluid.density_kg_per_m3");
   EXPECT_EQ(air.air().density, 1.0);
   EXPECT_EQ(air.air().kinematic_viscosity, 0.01);
 }
@@ -104,74 +104,74 @@ TEST(ParticipantAir, DeprecatedKeyWithoutAirSectionIsUsed) {
 TEST(ParticipantAir, OldDefaultsAreKept) {
   const Config root = parse(R"({"fluid": {}})");
   ParticipantAir air(CaseAir::parse(root));
-  EXPECT_EQ(air.density(root.section("fluid"), "density_kg_m3"), 1.225);
-  EXPECT_EQ(air.kinematic_viscosity(root.section("fluid"), "kinematic_viscosity_m2_s", 1.5e-5), 1.5e-5);
+  EXPECT_EQ(air.density(root.section("fluid"), "density_kg_per_m3"), 1.225);
+  EXPECT_EQ(air.kinematic_viscosity(root.section("fluid"), "kinematic_viscosity_m2_per_s", 1.5e-5), 1.5e-5);
 }
 
 TEST(ParticipantAir, TheAirSectionWinsAndAgreeingKeysAreAccepted) {
-  const Config root = parse(R"({"air": {"density_kg_m3": 1.225, "kinematic_viscosity_m2_s": 1.5e-5},
-                               "fluid": {"density_kg_m3": 1.225}})");
+  const Config root = parse(R"({"air": {"density_kg_per_m3": 1.225, "kinematic_viscosity_m2_per_s": 1.5e-5},
+                               "fluid": {"density_kg_per_m3": 1.225}})");
   ParticipantAir air(CaseAir::parse(root));
-  EXPECT_EQ(air.density(root.section("fluid"), "density_kg_m3"), 1.225);
-  EXPECT_EQ(air.kinematic_viscosity(root.section("fluid"), "kinematic_viscosity_m2_s", 1.5e-5), 1.5e-5);
-  EXPECT_EQ(air.report()["density_kg_m3"]["from"], "air.density_kg_m3");
+  EXPECT_EQ(air.density(root.section("fluid"), "density_kg_per_m3"), 1.225);
+  EXPECT_EQ(air.kinematic_viscosity(root.section("fluid"), "kinematic_viscosity_m2_per_s", 1.5e-5), 1.5e-5);
+  EXPECT_EQ(air.report()["density_kg_per_m3"]["from"], "air.density_kg_per_m3");
   // With an altitude, the section's air and not the fluid's own default.
   const Config high = parse(R"({"air": {"altitude_m": 3000}, "fluid": {}})");
   ParticipantAir at_3000(CaseAir::parse(high));
-  EXPECT_EQ(at_3000.kinematic_viscosity(high.section("fluid"), "kinematic_viscosity_m2_s", 1.5e-5),
+  EXPECT_EQ(at_3000.kinematic_viscosity(high.section("fluid"), "kinematic_viscosity_m2_per_s", 1.5e-5),
             us1976::at_altitude(3000).kinematic_viscosity);
 }
 
 TEST(ParticipantAir, DisagreeingKeyIsRefusedNamingItsPath) {
-  EXPECT_EQ(participant_error(R"({"air": {"altitude_m": 3000}, "fluid": {"density_kg_m3": 1.225}})", "density_kg_m3"),
-            "fluid.density_kg_m3");
-  EXPECT_EQ(participant_error(R"({"air": {"density_kg_m3": 1.225, "kinematic_viscosity_m2_s": 1.5e-5},
-                                  "fluid": {"kinematic_viscosity_m2_s": 1.6e-5}})",
-                              "kinematic_viscosity_m2_s", true),
-            "fluid.kinematic_viscosity_m2_s");
-  EXPECT_EQ(participant_error(R"({"air": {"altitude_m": 0}, "fluid": {"density_kg_m3": 1.2249991558877}})",
-                              "density_kg_m3"),
+  EXPECT_EQ(participant_error(R"({"air": {"altitude_m": 3000}, "fluid": {"density_kg_per_m3": 1.225}})", "density_kg_per_m3"),
+            "fluid.density_kg_per_m3");
+  EXPECT_EQ(participant_error(R"({"air": {"density_kg_per_m3": 1.225, "kinematic_viscosity_m2_per_s": 1.5e-5},
+                                  "fluid": {"kinematic_viscosity_m2_per_s": 1.6e-5}})",
+                              "kinematic_viscosity_m2_per_s", true),
+            "fluid.kinematic_viscosity_m2_per_s");
+  EXPECT_EQ(participant_error(R"({"air": {"altitude_m": 0}, "fluid": {"density_kg_per_m3": 1.2249991558877}})",
+                              "density_kg_per_m3"),
             "(no error)");
-  EXPECT_EQ(participant_error(R"({"fluid": {"density_kg_m3": 0}})", "density_kg_m3"), "fluid.density_kg_m3");
+  EXPECT_EQ(participant_error(R"({"fluid": {"density_kg_per_m3": 0}})", "density_kg_per_m3"), "fluid.density_kg_per_m3");
 }
 
 // One participant reading the density twice (the structure's drag and the
 // coupling's added-mass disk) must find one value.
 TEST(ParticipantAir, TwoKeysOfOneParticipantMustAgree) {
-  const Config root = parse(R"({"coupling": {"added_mass": {"density_kg_m3": 1.0}},
+  const Config root = parse(R"({"coupling": {"added_mass": {"density_kg_per_m3": 1.0}},
                                "structure": {"air_density_kg_per_m3": 1.225}})");
   ParticipantAir air(CaseAir::parse(root));
-  EXPECT_EQ(air.density(root.section("coupling").section("added_mass"), "density_kg_m3"), 1.0);
+  EXPECT_EQ(air.density(root.section("coupling").section("added_mass"), "density_kg_per_m3"), 1.0);
   try {
     air.density(root.section("structure"), "air_density_kg_per_m3");
     ADD_FAILURE() << "two densities in one participant were accepted";
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.path(), "structure.air_density_kg_per_m3");
-    EXPECT_NE(std::string(e.what()).find("coupling.added_mass.density_kg_m3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("coupling.added_mass.density_kg_per_m3"), std::string::npos) << e.what();
   }
-  const Config same = parse(R"({"coupling": {"added_mass": {"density_kg_m3": 1.225}}, "structure": {}})");
+  const Config same = parse(R"({"coupling": {"added_mass": {"density_kg_per_m3": 1.225}}, "structure": {}})");
   ParticipantAir agreeing(CaseAir::parse(same));
-  agreeing.density(same.section("coupling").section("added_mass"), "density_kg_m3");
+  agreeing.density(same.section("coupling").section("added_mass"), "density_kg_per_m3");
   EXPECT_EQ(agreeing.density(same.section("structure"), "air_density_kg_per_m3"), 1.225);
 }
 
 TEST(ParticipantAir, LauncherCheckNamesBothPaths) {
-  const Config root = parse(R"({"fluid": {"density_kg_m3": 1.225, "kinematic_viscosity_m2_s": 1.5e-5},
+  const Config root = parse(R"({"fluid": {"density_kg_per_m3": 1.225, "kinematic_viscosity_m2_per_s": 1.5e-5},
                                "structure": {"air_density_kg_per_m3": 1.0}})");
   ParticipantAir fluid(CaseAir::parse(root)), structure(CaseAir::parse(root));
-  fluid.density(root.section("fluid"), "density_kg_m3");
-  fluid.kinematic_viscosity(root.section("fluid"), "kinematic_viscosity_m2_s", 1.5e-5);
+  fluid.density(root.section("fluid"), "density_kg_per_m3");
+  fluid.kinematic_viscosity(root.section("fluid"), "kinematic_viscosity_m2_per_s", 1.5e-5);
   structure.density(root.section("structure"), "air_density_kg_per_m3", Bounds::non_negative());
   const auto message = air_disagreement(fluid.report(), structure.report());
   ASSERT_TRUE(message.has_value());
-  EXPECT_NE(message->find("fluid.density_kg_m3"), std::string::npos) << *message;
+  EXPECT_NE(message->find("fluid.density_kg_per_m3"), std::string::npos) << *message;
   EXPECT_NE(message->find("structure.air_density_kg_per_m3"), std::string::npos) << *message;
   // The viscosity is the fluid's only: not compared.
   EXPECT_EQ(message->find("viscosity"), std::string::npos) << *message;
   // Agreeing sides, and a side that reports nothing, pass.
-  const Config same = parse(R"({"fluid": {"density_kg_m3": 1.225}, "structure": {}})");
+  const Config same = parse(R"({"fluid": {"density_kg_per_m3": 1.225}, "structure": {}})");
   ParticipantAir f2(CaseAir::parse(same)), s2(CaseAir::parse(same));
-  f2.density(same.section("fluid"), "density_kg_m3");
+  f2.density(same.section("fluid"), "density_kg_per_m3");
   s2.density(same.section("structure"), "air_density_kg_per_m3");
   EXPECT_FALSE(air_disagreement(f2.report(), s2.report()).has_value());
   EXPECT_FALSE(air_disagreement(fluid.report(), nlohmann::json()).has_value());

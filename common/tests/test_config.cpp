@@ -90,3 +90,28 @@ TEST(Config, NonFiniteAndWrongTypeRejected) {
   EXPECT_THROW(c.integer("n"), ConfigError);
   EXPECT_THROW(c.boolean("b"), ConfigError);
 }
+
+// Unit spellings (key_spellings.hpp): the deprecated spelling is read, its
+// errors name the key as written, it counts as known, and both spellings at
+// once are refused.
+TEST(Config, DeprecatedUnitSpellingIsReadUnderItsCurrentName) {
+  Config old = Config::from_json(json::parse(R"({"structure": {"initial_velocity_m_s": -12.5}})"));
+  Config s = old.section("structure");
+  EXPECT_TRUE(s.has("initial_velocity_m_per_s"));
+  EXPECT_EQ(s.real("initial_velocity_m_per_s"), -12.5);
+  EXPECT_EQ(s.path_of("initial_velocity_m_per_s"), "structure.initial_velocity_m_s");
+  EXPECT_NO_THROW(old.check_unknown());
+
+  Config wrong = Config::from_json(json::parse(R"({"structure": {"initial_velocity_m_s": "fast"}})"));
+  EXPECT_EQ(error_path([&] { wrong.section("structure").real("initial_velocity_m_per_s"); }),
+            "structure.initial_velocity_m_s");
+
+  Config both = Config::from_json(
+      json::parse(R"({"structure": {"initial_velocity_m_s": -1, "initial_velocity_m_per_s": -2}})"));
+  EXPECT_EQ(error_path([&] { both.section("structure").real("initial_velocity_m_per_s"); }),
+            "structure.initial_velocity_m_s");
+
+  Config current = Config::from_json(json::parse(R"({"air": {"density_kg_per_m3": 1.0}})"));
+  EXPECT_EQ(current.section("air").real_or("density_kg_per_m3", 2.0), 1.0);
+  EXPECT_EQ(current.section("air").real_or("kinematic_viscosity_m2_per_s", 3.0), 3.0);
+}

@@ -75,16 +75,16 @@ ImplicitSettings parse_implicit(const Config& c) {
 AddedMassSettings parse_added_mass(const Config& c, ParticipantAir& air) {
   AddedMassSettings s;
   s.enabled = true;
-  bool per_area = c.has("mass_per_area_kg_m2"), disk = c.has("disk_radius_m");
+  bool per_area = c.has("mass_per_area_kg_per_m2"), disk = c.has("disk_radius_m");
   if (per_area == disk)
-    throw c.error("mass_per_area_kg_m2", "give either mass_per_area_kg_m2 or disk_radius_m");
+    throw c.error("mass_per_area_kg_per_m2", "give either mass_per_area_kg_per_m2 or disk_radius_m");
   if (per_area) {
-    s.mass_per_area = c.real("mass_per_area_kg_m2", Bounds::non_negative());
+    s.mass_per_area = c.real("mass_per_area_kg_per_m2", Bounds::non_negative());
   } else {
     // A disk of radius a moving normal to itself carries (8/3) rho a^3 of fluid
     // (Lamb, Hydrodynamics, art. 108); spread over its area pi a^2.
     double a = c.real("disk_radius_m", Bounds::positive());
-    double rho = air.density(c, "density_kg_m3");
+    double rho = air.density(c, "density_kg_per_m3");
     s.mass_per_area = 8.0 * rho * a / (3.0 * M_PI);
   }
   return s;

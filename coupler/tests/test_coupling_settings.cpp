@@ -44,7 +44,7 @@ TEST(CouplingSettings, AddedMassWithTheImplicitSchemeIsAnError) {
 }
 
 // The added-mass disk takes the case's air: 8 rho a / (3 pi) with the standard
-// atmosphere's rho at 3000 m (0.90925 kg/m^3, Table I); its own density_kg_m3
+// atmosphere's rho at 3000 m (0.90925 kg/m^3, Table I); its own density_kg_per_m3
 // is a deprecated alias that must agree with the "air" section.
 TEST(CouplingSettings, AddedMassDiskTakesTheCaseAir) {
   const Config root = Config::from_json(nlohmann::json::parse(
@@ -53,13 +53,13 @@ TEST(CouplingSettings, AddedMassDiskTakesTheCaseAir) {
   const CouplingSettings s = CouplingSettings::parse(root.section("coupling"), air);
   EXPECT_NEAR(s.added_mass.mass_per_area, 8 * 0.90925 * 1.5 / (3 * M_PI), 8 * 0.5e-5 * 1.5 / (3 * M_PI));
   const Config bad = Config::from_json(nlohmann::json::parse(
-      R"({"air": {"altitude_m": 3000}, "coupling": {"added_mass": {"disk_radius_m": 1.5, "density_kg_m3": 1.225}}})"));
+      R"({"air": {"altitude_m": 3000}, "coupling": {"added_mass": {"disk_radius_m": 1.5, "density_kg_per_m3": 1.225}}})"));
   ParticipantAir bad_air(CaseAir::parse(bad));
   try {
     CouplingSettings::parse(bad.section("coupling"), bad_air);
     ADD_FAILURE() << "a density disagreeing with the air section was accepted";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(e.path(), "coupling.added_mass.density_kg_m3");
+    EXPECT_EQ(e.path(), "coupling.added_mass.density_kg_per_m3");
   }
 }
 

@@ -7,7 +7,7 @@
 //   law "spring":         dp = -stiffness_pa_per_m * (payload_position - reference_position_m [0]):
 //                         with rigid-canopy this makes a harmonic oscillator.
 //   law "quadratic_drag": dp = -rho v |v| C / 2 from the payload velocity v, with
-//                         rho the case's air density (the "air" section; density_kg_m3
+//                         rho the case's air density (the "air" section; density_kg_per_m3
 //                         here is its deprecated alias) and pressure_coefficient [1].
 //   law "added_mass":     dp = -(added_mass_kg / reference_area_m2) a
 //                              - stiffness_pa_per_m [0] (payload_position - reference_position_m [0]),
@@ -72,7 +72,7 @@ class PrescribedPressure : public FluidAdapter {
       reference_ = c.real_or("reference_position_m", 0.0);
     } else if (law == "quadratic_drag") {
       law_ = Law::QuadraticDrag;
-      density_ = air.density(c, "density_kg_m3");
+      density_ = air.density(c, "density_kg_per_m3");
       coefficient_ = c.real_or("pressure_coefficient", 1.0);
     } else {
       law_ = Law::Table;

@@ -10,7 +10,7 @@
 //                         `nodes` nodes whose half-angle goes from
 //                         half_angle_start_deg to half_angle_end_deg between
 //                         ramp_start_s and ramp_end_s (cosine ramp).
-//   Both: descent_velocity_m_s [0] translates everything along the axis
+//   Both: descent_velocity_m_per_s [0] translates everything along the axis
 //   (negative = down); payload_offset_m [0] is the payload's axial position
 //   relative to the apex (used when the table has no payload_position).
 #include "cosim/geometry.hpp"
@@ -43,7 +43,7 @@ class PrescribedShape : public StructureAdapter {
       ramp1_ = c.real("ramp_end_s");
       if (ramp1_ <= ramp0_) throw c.error("ramp_end_s", "must be greater than ramp_start_s");
     }
-    descent_ = c.real_or("descent_velocity_m_s", 0.0);
+    descent_ = c.real_or("descent_velocity_m_per_s", 0.0);
     payload_offset_ = c.real_or("payload_offset_m", 0.0);
   }
 

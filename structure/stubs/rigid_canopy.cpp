@@ -4,8 +4,8 @@
 //
 //   Run by cosim:  "structure": {"executable": "rigid-canopy", ...}
 //   Keys (SI):     shape (see stub_shape.hpp), motion "free" | "prescribed",
-//                  mass_kg (free), gravity_m_s2 [9.80665], initial_velocity_m_s [0],
-//                  velocity_m_s (prescribed; axial, negative = descending),
+//                  mass_kg (free), gravity_m_per_s2 [9.80665], initial_velocity_m_per_s [0],
+//                  velocity_m_per_s (prescribed; axial, negative = descending),
 //                  payload_offset_m [0]: payload position relative to the first node.
 //
 // Free motion integrates the step exactly for loads held constant over it:
@@ -31,10 +31,10 @@ class RigidCanopy : public StructureAdapter {
     free_ = c.string_or("motion", "free", {"free", "prescribed"}) == "free";
     if (free_) {
       mass_ = c.real("mass_kg", Bounds::positive());
-      gravity_ = c.real_or("gravity_m_s2", 9.80665);
-      velocity_ = c.real_or("initial_velocity_m_s", 0.0);
+      gravity_ = c.real_or("gravity_m_per_s2", 9.80665);
+      velocity_ = c.real_or("initial_velocity_m_per_s", 0.0);
     } else {
-      velocity_ = c.real("velocity_m_s");
+      velocity_ = c.real("velocity_m_per_s");
     }
     payload_offset_ = c.real_or("payload_offset_m", 0.0);
   }

@@ -105,5 +105,5 @@ def oscillator_case(dt, t_end=1.0, transport="ipc", stiffness=10.0, mass=2.0, v0
         "fluid": fluid or {"executable": "prescribed-pressure", "law": "spring", "stiffness_pa_per_m": stiffness},
         "structure": {"executable": "rigid-canopy",
                       "shape": {"type": "cap", "length_m": 1.0, "half_angle_deg": 0, "nodes": 5},
-                      "motion": "free", "mass_kg": mass, "gravity_m_s2": 0.0, "initial_velocity_m_s": v0},
+                      "motion": "free", "mass_kg": mass, "gravity_m_per_s2": 0.0, "initial_velocity_m_per_s": v0},
     }

@@ -3,7 +3,7 @@
 
 It couples with the implicit scheme (protocol version 2) as the structure, a
 spherical cap (case keys structure.length_m, .half_angle_deg, .nodes)
-descending at structure.velocity_m_s. The case must make the fluid iterate
+descending at structure.velocity_m_per_s. The case must make the fluid iterate
 exactly five times per step with constant relaxation 1 (so the loads it sends
 at iteration k+1 are its raw answer to the STATE of iteration k). The peer
 answers iterations 0, 1 and 3 with the same STATE and iteration 2 with a
@@ -43,7 +43,7 @@ def main():
     if "--validate" in args:
         return 0
     c = case["structure"]
-    n, velocity = c["nodes"], c["velocity_m_s"]
+    n, velocity = c["nodes"], c["velocity_m_per_s"]
     endpoint = args[args.index("--endpoint") + 1]
     sock = zmq.Context.instance().socket(zmq.PAIR)
     sock.setsockopt(zmq.LINGER, 1000)

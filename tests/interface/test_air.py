@@ -43,7 +43,7 @@ def free_fall():
 def quadratic_drag_fluid(density=None):
     fluid = {"executable": "prescribed-pressure", "law": "quadratic_drag", "pressure_coefficient": 0.8}
     if density is not None:
-        fluid["density_kg_m3"] = density
+        fluid["density_kg_per_m3"] = density
     return fluid
 
 
@@ -64,22 +64,37 @@ class AirChecks(unittest.TestCase):
             r = self.cosim(command, case)
             self.assertEqual(r.returncode, 2, command + ": " + r.stderr)
             self.assertIn("the participants would see different air", r.stderr)
-            self.assertIn("fluid.density_kg_m3", r.stderr)
+            self.assertIn("fluid.density_kg_per_m3", r.stderr)
             self.assertIn("structure.air_density_kg_per_m3", r.stderr)
         # One side's key against the other's default (the standard sea level, 1.225) as well.
         del case["structure"]["air_density_kg_per_m3"]
-        case["fluid"]["density_kg_m3"] = 1.0
+        case["fluid"]["density_kg_per_m3"] = 1.0
         r = self.cosim("validate", case)
         self.assertEqual(r.returncode, 2, r.stderr)
-        self.assertIn("fluid.density_kg_m3", r.stderr)
+        self.assertIn("fluid.density_kg_per_m3", r.stderr)
         self.assertIn("default: standard sea level", r.stderr)
         # Agreeing keys pass, with a warning naming each deprecated key.
-        case["fluid"]["density_kg_m3"] = 1.225
+        case["fluid"]["density_kg_per_m3"] = 1.225
         case["structure"]["air_density_kg_per_m3"] = 1.225
         r = self.cosim("validate", case)
         self.assertEqual(r.returncode, 0, r.stderr)
-        self.assertIn("fluid.density_kg_m3 is deprecated", r.stderr)
+        self.assertIn("fluid.density_kg_per_m3 is deprecated", r.stderr)
         self.assertIn("structure.air_density_kg_per_m3 is deprecated", r.stderr)
+
+    def test_deprecated_unit_spellings_are_read_with_a_warning(self):
+        # The spelling before the "_per_" convention (docs/case-file.md), in the file and in --set.
+        case = demo()
+        case["air"] = {"density_kg_m3": 1.1, "kinematic_viscosity_m2_s": 1.6e-5}
+        r = self.cosim("validate", case, "--set", "structure.initial_velocity_m_s=-3")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        for old, new in (("air.density_kg_m3", "air.density_kg_per_m3"),
+                         ("air.kinematic_viscosity_m2_s", "air.kinematic_viscosity_m2_per_s"),
+                         ("structure.initial_velocity_m_s", "structure.initial_velocity_m_per_s")):
+            self.assertIn(old + " is deprecated: write " + new, r.stderr)
+        # Both spellings of one key could disagree: refused, naming the deprecated one.
+        r = self.cosim("validate", case, "--set", "air.density_kg_per_m3=1.2")
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("air.density_kg_m3: given together with its current spelling air.density_kg_per_m3", r.stderr)
 
     def test_key_disagreeing_with_the_air_section_names_its_path(self):
         case = free_fall()
@@ -94,8 +109,8 @@ class AirChecks(unittest.TestCase):
     def test_air_section_errors_name_their_path(self):
         case = demo()
         for air, path in (({"altitude_m": 86001}, "air.altitude_m: value 86001 is out of range [-5000, 86000]"),
-                          ({"altitude_m": 3000, "density_kg_m3": 1.0}, "air.density_kg_m3: give either"),
-                          ({"density_kg_m3": 1.0}, "air.kinematic_viscosity_m2_s: missing"),
+                          ({"altitude_m": 3000, "density_kg_per_m3": 1.0}, "air.density_kg_per_m3: give either"),
+                          ({"density_kg_per_m3": 1.0}, "air.kinematic_viscosity_m2_per_s: missing"),
                           ({"altitude_m": 3000, "altitude_ft": 9843}, "air.altitude_ft: unknown key")):
             case["air"] = air
             r = self.cosim("validate", case)

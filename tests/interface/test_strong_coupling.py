@@ -39,7 +39,7 @@ def case(ratio, dt, scheme="explicit", acceleration=None, added_mass=None, t_end
         c["coupling"]["implicit"] = {"relative_tolerance": 1e-10, "absolute_tolerance_pa": 1e-12,
                                      "max_iterations": 100, "acceleration": acceleration}
     if added_mass is not None:
-        c["coupling"]["added_mass"] = {"mass_per_area_kg_m2": added_mass}
+        c["coupling"]["added_mass"] = {"mass_per_area_kg_per_m2": added_mass}
     return c, m_a, K
 
 
@@ -193,11 +193,11 @@ class Checkpoint(unittest.TestCase):
              "coupling": {"scheme": "implicit", "timeout_s": 60,
                           "implicit": {"min_iterations": 5, "max_iterations": 5, "on_max_iterations": "warn",
                                        "acceleration": {"type": "constant", "relaxation": 1.0}}},
-             "fluid": {"executable": "fluid", "density_kg_m3": 1.225, "kinematic_viscosity_m2_s": 1.5e-5,
+             "fluid": {"executable": "fluid", "density_kg_per_m3": 1.225, "kinematic_viscosity_m2_per_s": 1.5e-5,
                        "grid": {"cells_around": 40, "cells_out": 30, "first_cell_m": 0.02,
                                 "far_field_radius_m": 20}},
              "structure": {"executable": REPEAT_STRUCTURE_PEER, "length_m": 2.1336, "half_angle_deg": 60,
-                           "nodes": 25, "velocity_m_s": -2.0}}
+                           "nodes": 25, "velocity_m_per_s": -2.0}}
         run = harness.run_case(self, c)
         self.assertEqual(run.returncode, 0, run.stderr + run.log("structure"))
         self.assertIn("10 steps, repeats identical", run.log("structure"))

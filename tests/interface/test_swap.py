@@ -37,12 +37,12 @@ class Swap(unittest.TestCase):
 
     def test_structure_stubs_are_interchangeable(self):
         rigid = harness.run_case(self, base_case({
-            "executable": "rigid-canopy", "motion": "prescribed", "velocity_m_s": -2.0,
+            "executable": "rigid-canopy", "motion": "prescribed", "velocity_m_per_s": -2.0,
             "shape": {"type": "cap", "length_m": 2.1336, "half_angle_deg": 40, "nodes": 25}}))
         shape = harness.run_case(self, base_case({
             "executable": "prescribed-shape", "law": "inflating_cap", "length_m": 2.1336, "nodes": 25,
             "half_angle_start_deg": 40, "half_angle_end_deg": 40, "ramp_start_s": 0, "ramp_end_s": 1,
-            "descent_velocity_m_s": -2.0}))
+            "descent_velocity_m_per_s": -2.0}))
         self.assertEqual(rigid.returncode, 0, rigid.stderr)
         self.assertEqual(shape.returncode, 0, shape.stderr)
         # What the fluid received and what it sent.

@@ -76,7 +76,7 @@ class DesignCasesValidation(unittest.TestCase):
         self.assertAlmostEqual(d15["opening_force_coefficient_cx"], 2.08, delta=0.1 * 2.08)
         self.assertAlmostEqual(d15["fill_constant_n"], 1.85, delta=0.1 * 1.85)
         self.assertGreater(d15["dp_d0_steady"], 0.62)
-        d30 = design_numbers(run(self, "c9_towed.json", "structure.tow_velocity_m_s=-30", "run.t_end_s=0.7"))
+        d30 = design_numbers(run(self, "c9_towed.json", "structure.tow_velocity_m_per_s=-30", "run.t_end_s=0.7"))
         self.assertAlmostEqual(d30["opening_force_coefficient_cx"], 1.52, delta=0.1 * 1.52)
         self.assertAlmostEqual(d30["fill_constant_n"], 2.20, delta=0.1 * 2.20)
 

@@ -1,11 +1,11 @@
 // The case file's "air" section: the air's density and viscosity, given once
 // and read by both participants, and the participants' older keys for the
-// same quantities (fluid.density_kg_m3, structure.air_density_kg_per_m3, the
-// stubs' density_kg_m3 ...), kept as deprecated aliases.
+// same quantities (fluid.density_kg_per_m3, structure.air_density_kg_per_m3, the
+// stubs' density_kg_per_m3 ...), kept as deprecated aliases.
 //
 //   "air": {"altitude_m": 3000}                    the U.S. Standard Atmosphere 1976
-//   "air": {"density_kg_m3": 1.225, "kinematic_viscosity_m2_s": 1.5e-5}
-//   "air": {"density_kg_m3": 1.225, "dynamic_viscosity_pa_s": 1.8e-5}
+//   "air": {"density_kg_per_m3": 1.225, "kinematic_viscosity_m2_per_s": 1.5e-5}
+//   "air": {"density_kg_per_m3": 1.225, "dynamic_viscosity_pa_s": 1.8e-5}
 //
 // Without the section the air is the standard sea level (density 1.225 kg/m^3,
 // the standard's sea-level viscosity) unless a participant's own key says
@@ -62,7 +62,7 @@ class ParticipantAir {
   // viscosity_source, and altitude_m, temperature_k, pressure_pa when from an altitude.
   void record(Recorder& recorder) const;
 
-  // What this participant read: {"density_kg_m3": {"value": v, "from": path}, ...}.
+  // What this participant read: {"density_kg_per_m3": {"value": v, "from": path}, ...}.
   nlohmann::json report() const;
   // The line a participant prints on stdout under --validate for the launcher.
   static constexpr const char* report_prefix = "cosim-air-used: ";

@@ -88,10 +88,12 @@ class Config {
     std::string origin;
     std::set<std::string> asked;     // every path asked for, present or not
     std::set<std::string> accepted;  // subtrees taken as read
+    std::set<std::string> warned;    // deprecated spellings already reported
   };
   Config(std::shared_ptr<const nlohmann::json> root, const nlohmann::json* node, std::string path,
          std::shared_ptr<Shared> shared);
   const nlohmann::json* lookup(const std::string& key) const;
+  std::string spelled(const std::string& key) const;
   void check_bounds(const std::string& key, double v, const Bounds& b) const;
 
   std::shared_ptr<const nlohmann::json> root_;

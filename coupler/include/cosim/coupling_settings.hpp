@@ -42,7 +42,7 @@ struct CouplingSettings {
   // Range of timeout_s and handshake_timeout_s [s].
   static constexpr double kMinTimeout = 1e-3, kMaxTimeout = 86400.0;
 
-  // `air` gives the added-mass disk its density (coupling.added_mass.density_kg_m3
+  // `air` gives the added-mass disk its density (coupling.added_mass.density_kg_per_m3
   // is that density's deprecated alias).
   static CouplingSettings parse(const Config& coupling, ParticipantAir& air);
 };

@@ -85,7 +85,7 @@ class AleFluidAdapter : public FluidAdapter {
     }
     r.write_attribute("/forces", "density_kg_m3", s_.flow.density);
     r.write_attribute("/forces", "reference_area_m2", area_);
-    r.write_attribute("/forces", "reference_speed_m_s", s_.reference_speed_m_s);
+    r.write_attribute("/forces", "reference_speed_m_s", s_.reference_speed_m_per_s);
     r.write_attribute("/forces", "kinematic_viscosity_m2_s", s_.flow.kinematic_viscosity);
     const StructuredGrid& g = grid();
     r.write_matrix("/grid/initial_x", "m", g.x, g.ni + 1, g.nj + 1, "initial C-grid vertices, radial");
@@ -213,7 +213,7 @@ class AleFluidAdapter : public FluidAdapter {
   }
 
   double drag_coefficient() const {
-    return drag_ / (0.5 * s_.flow.density * s_.reference_speed_m_s * s_.reference_speed_m_s * area_);
+    return drag_ / (0.5 * s_.flow.density * s_.reference_speed_m_per_s * s_.reference_speed_m_per_s * area_);
   }
 
   void check_grid(long step) {

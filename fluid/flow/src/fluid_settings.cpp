@@ -29,11 +29,11 @@ FluidSettings parse_fluid_settings(const Config& c, ParticipantAir& air) {
   s.geometry = c.string_or("geometry", "axisymmetric", {"axisymmetric", "planar"}) == "planar"
                    ? Geometry::Planar
                    : Geometry::Axisymmetric;
-  s.flow.density = air.density(c, "density_kg_m3");
+  s.flow.density = air.density(c, "density_kg_per_m3");
   // Without an "air" section and the fluid's own key, the fluid's long-standing
   // 1.5e-5 m^2/s (not the standard sea level's 1.4607e-5), so old cases run as before.
-  s.flow.kinematic_viscosity = air.kinematic_viscosity(c, "kinematic_viscosity_m2_s", 1.5e-5);
-  s.flow.max_speed = c.real_or("max_speed_m_s", defaults.flow.max_speed, Bounds::positive());
+  s.flow.kinematic_viscosity = air.kinematic_viscosity(c, "kinematic_viscosity_m2_per_s", 1.5e-5);
+  s.flow.max_speed = c.real_or("max_speed_m_per_s", defaults.flow.max_speed, Bounds::positive());
   s.flow.predictor =
       c.string_or("predictor", "heun", {"heun", "implicit"}) == "implicit" ? Predictor::Implicit : Predictor::Heun;
   // Heun is stable to about CFL 1 (bounded to 0.5); the implicit predictor at any
@@ -46,7 +46,7 @@ FluidSettings parse_fluid_settings(const Config& c, ParticipantAir& air) {
   s.flow.implicit_max_sweeps = static_cast<int>(im.integer_or("max_sweeps", defaults.flow.implicit_max_sweeps, 2, 100000));
   s.dt_max_s = c.real_or("dt_max_s", defaults.dt_max_s, Bounds::positive());
   if (c.has("reference_area_m2")) s.reference_area_m2 = c.real("reference_area_m2", Bounds::positive());
-  s.reference_speed_m_s = c.real_or("reference_speed_m_s", defaults.reference_speed_m_s, Bounds::positive());
+  s.reference_speed_m_per_s = c.real_or("reference_speed_m_per_s", defaults.reference_speed_m_per_s, Bounds::positive());
   s.snapshot_times_s = c.has("snapshot_times_s") ? c.reals("snapshot_times_s", Bounds::non_negative())
                                                  : std::vector<double>{0.4, 0.8, 1.2, 1.6, 2.0, 2.4};
   for (std::size_t k = 1; k < s.snapshot_times_s.size(); ++k)

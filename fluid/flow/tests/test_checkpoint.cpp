@@ -90,8 +90,8 @@ static void check_participant_repeats(bool porous) {
   nlohmann::json doc = {
       {"run", {{"t_end_s", 0.01}, {"dt_max_s", 2e-4}}},
       {"fluid",
-       {{"density_kg_m3", 1.225},
-        {"kinematic_viscosity_m2_s", 1.5e-5},
+       {{"density_kg_per_m3", 1.225},
+        {"kinematic_viscosity_m2_per_s", 1.5e-5},
         {"grid", {{"cells_around", 40}, {"cells_out", 30}, {"first_cell_m", 0.02}, {"far_field_radius_m", 20}}}}}};
   if (porous)
     doc["fluid"]["porosity"] = {{"law", "quadratic"}, {"rated_flow_m_per_s", 0.508}, {"quadratic_fraction", 0.5}};

@@ -75,13 +75,13 @@ TEST(FluidSettings, DensityAndViscosityAreTheCaseAir) {
   EXPECT_NEAR(s.flow.density, 0.90925, 0.5e-5);
   EXPECT_NEAR(s.flow.kinematic_viscosity, 1.6938e-5 / 0.90925, 1e-9);
   const Config bad = Config::from_json(nlohmann::json::parse(
-      std::string(R"({"air": {"altitude_m": 3000}, "fluid": {"kinematic_viscosity_m2_s": 1.5e-5, )") + kGrid + "}}"));
+      std::string(R"({"air": {"altitude_m": 3000}, "fluid": {"kinematic_viscosity_m2_per_s": 1.5e-5, )") + kGrid + "}}"));
   ParticipantAir bad_air(CaseAir::parse(bad));
   try {
     flow::parse_fluid_settings(bad.section("fluid"), bad_air);
     ADD_FAILURE() << "a viscosity disagreeing with the air section was accepted";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(e.path(), "fluid.kinematic_viscosity_m2_s");
+    EXPECT_EQ(e.path(), "fluid.kinematic_viscosity_m2_per_s");
   }
 }
 

@@ -18,17 +18,17 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 void parse_starting_motion(const Config& c, MsdParameters& p) {
   const Bounds speed{-1e3, 1e3, true, true};  // [m/s], subsonic
   if (p.support == Support::towed) {
-    p.tow_velocity = c.real("tow_velocity_m_s", speed);
-    p.initial_velocity = c.real_or("initial_velocity_m_s", p.tow_velocity, speed);
+    p.tow_velocity = c.real("tow_velocity_m_per_s", speed);
+    p.initial_velocity = c.real_or("initial_velocity_m_per_s", p.tow_velocity, speed);
     if (p.initial_velocity != p.tow_velocity)
-      throw c.error("initial_velocity_m_s", "a towed system starts at the tow velocity (tow_velocity_m_s = " +
+      throw c.error("initial_velocity_m_per_s", "a towed system starts at the tow velocity (tow_velocity_m_per_s = " +
                                                 std::to_string(p.tow_velocity) + " m/s); leave this key out");
     return;
   }
-  if (c.has("tow_velocity_m_s")) throw c.error("tow_velocity_m_s", "applies to \"support\": \"towed\" only");
-  p.initial_velocity = c.real_or("initial_velocity_m_s", 0.0, speed);
+  if (c.has("tow_velocity_m_per_s")) throw c.error("tow_velocity_m_per_s", "applies to \"support\": \"towed\" only");
+  p.initial_velocity = c.real_or("initial_velocity_m_per_s", 0.0, speed);
   if (p.support != Support::released && p.initial_velocity != 0.0)
-    throw c.error("initial_velocity_m_s", "a held support (apex_fixed, payload_fixed) starts at rest; use "
+    throw c.error("initial_velocity_m_per_s", "a held support (apex_fixed, payload_fixed) starts at rest; use "
                                           "\"support\": \"released\" or \"towed\"");
 }
 }  // namespace

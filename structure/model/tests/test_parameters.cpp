@@ -78,24 +78,24 @@ TEST(Parameters, ErrorsNameTheJsonPath) {
 TEST(Parameters, StartingMotionIsConsistent) {
   auto s = c9_section();
   s["support"] = "towed";
-  EXPECT_EQ(error_path(s), "structure.tow_velocity_m_s");  // towed needs its speed
-  s["tow_velocity_m_s"] = -30.0;
+  EXPECT_EQ(error_path(s), "structure.tow_velocity_m_per_s");  // towed needs its speed
+  s["tow_velocity_m_per_s"] = -30.0;
   EXPECT_EQ(error_path(s), "");
-  s["initial_velocity_m_s"] = -25.0;  // a towed payload starts at the tow speed
-  EXPECT_EQ(error_path(s), "structure.initial_velocity_m_s");
-  s["initial_velocity_m_s"] = -30.0;
+  s["initial_velocity_m_per_s"] = -25.0;  // a towed payload starts at the tow speed
+  EXPECT_EQ(error_path(s), "structure.initial_velocity_m_per_s");
+  s["initial_velocity_m_per_s"] = -30.0;
   EXPECT_EQ(error_path(s), "");
   s = c9_section();
-  s["tow_velocity_m_s"] = -30.0;  // only with "towed"
-  EXPECT_EQ(error_path(s), "structure.tow_velocity_m_s");
+  s["tow_velocity_m_per_s"] = -30.0;  // only with "towed"
+  EXPECT_EQ(error_path(s), "structure.tow_velocity_m_per_s");
   s = c9_section();
   s["support"] = "apex_fixed";
-  s["initial_velocity_m_s"] = -1.0;  // a held support starts at rest
-  EXPECT_EQ(error_path(s), "structure.initial_velocity_m_s");
+  s["initial_velocity_m_per_s"] = -1.0;  // a held support starts at rest
+  EXPECT_EQ(error_path(s), "structure.initial_velocity_m_per_s");
   s = c9_section();
-  s["initial_velocity_m_s"] = -1e6;
-  EXPECT_EQ(error_path(s), "structure.initial_velocity_m_s");
-  s["initial_velocity_m_s"] = -30.0;
+  s["initial_velocity_m_per_s"] = -1e6;
+  EXPECT_EQ(error_path(s), "structure.initial_velocity_m_per_s");
+  s["initial_velocity_m_per_s"] = -30.0;
   const Config c = Config::from_json(nlohmann::json{{"structure", s}});
   ParticipantAir air(CaseAir::parse(c));
   const MsdParameters p = parse_msd_parameters(c.section("structure"), air);

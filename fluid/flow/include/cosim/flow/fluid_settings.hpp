@@ -14,11 +14,11 @@ namespace cosim::flow {
 
 struct FluidSettings {
   Geometry geometry = Geometry::Axisymmetric;  // "geometry": "axisymmetric" | "planar"
-  FlowProperties flow;                         // the air's density and viscosity, max_speed_m_s, pressure.*
+  FlowProperties flow;                         // the air's density and viscosity, max_speed_m_per_s, pressure.*
   double cfl = 0.5;                            // target CFL number (convection + diffusion)
   double dt_max_s = 1e300;                     // the fluid's own cap on its step [s]
   std::optional<double> reference_area_m2;     // default: pi r_max^2 of the initial shape
-  double reference_speed_m_s = 1.0;            // for the drag coefficient
+  double reference_speed_m_per_s = 1.0;        // for the drag coefficient
   std::vector<double> snapshot_times_s;        // full-field output times [s]
   std::optional<double> snapshot_every_s;      // and a snapshot every this much simulated time [s]
   int pressure_mapping_degree = 3;             // Lagrange degree, CFD surface -> structure nodes
@@ -29,8 +29,8 @@ struct FluidSettings {
 };
 
 // Reads and validates the "fluid" section (every error names its JSON path).
-// The density and viscosity are the case's air; density_kg_m3 and
-// kinematic_viscosity_m2_s in the section are their deprecated aliases.
+// The density and viscosity are the case's air; density_kg_per_m3 and
+// kinematic_viscosity_m2_per_s in the section are their deprecated aliases.
 FluidSettings parse_fluid_settings(const Config& fluid_section, ParticipantAir& air);
 
 // The snapshot times of a run from t_start to t_end: snapshot_times_s and, with
