@@ -21,6 +21,15 @@ find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial sunlinsoldense sunlin
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
+# LAPACKE (Debian liblapacke-dev) ships no CMake package: its header and library.
+find_path(LAPACKE_INCLUDE_DIR lapacke.h)
+find_library(LAPACKE_LIBRARY lapacke)
+if(NOT LAPACKE_INCLUDE_DIR OR NOT LAPACKE_LIBRARY)
+  message(FATAL_ERROR "LAPACKE not found (lapacke.h, liblapacke): install Debian's liblapacke-dev (scripts/setup does)")
+endif()
+add_library(lapacke::lapacke UNKNOWN IMPORTED)
+set_target_properties(lapacke::lapacke PROPERTIES IMPORTED_LOCATION ${LAPACKE_LIBRARY}
+                      INTERFACE_INCLUDE_DIRECTORIES ${LAPACKE_INCLUDE_DIR})
 if(COSIM_BUILD_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()

@@ -13,7 +13,7 @@ add_library(cosim_grid
   src/quality.cpp
   src/grid_file.cpp)
 target_include_directories(cosim_grid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(cosim_grid PUBLIC cosim_common PRIVATE hdf5::hdf5)
+target_link_libraries(cosim_grid PUBLIC cosim_common PRIVATE hdf5::hdf5 lapacke::lapacke)
 
 add_executable(cgrid cgrid.cpp)
 target_link_libraries(cgrid PRIVATE cosim_grid cosim_common)

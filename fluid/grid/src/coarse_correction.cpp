@@ -1,71 +1,29 @@
 #include "cosim/grid/coarse_correction.hpp"
 
+#include <lapacke.h>
+
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace cosim::grid {
 
 void BandLU::resize(int n, int kl, int ku) {
-  n_ = n, kl_ = kl, ku_ = ku, w_ = 2 * kl + ku + 1;
-  a_.assign(static_cast<std::size_t>(n) * w_, 0.0);
+  n_ = n, kl_ = kl, ku_ = ku, ld_ = 2 * kl + ku + 1;
+  ab_.assign(static_cast<std::size_t>(n) * ld_, 0.0);
   pivot_.assign(n, 0);
 }
 
 bool BandLU::factor() {
-  for (int k = 0; k < n_; ++k) {
-    const int rows = std::min(n_ - 1, k + kl_), cols = std::min(n_ - 1, k + kl_ + ku_);
-    int p = k;
-    for (int r = k + 1; r <= rows; ++r)
-      if (std::abs(at(r, k)) > std::abs(at(p, k))) p = r;
-    pivot_[k] = p;
-    if (p != k)
-      for (int c = k; c <= cols; ++c) std::swap(at(k, c), at(p, c));
-    if (!(std::abs(at(k, k)) > 0.0)) return false;
-    const double inv = 1.0 / at(k, k);
-    const double* pivot_row = &at(k, k + 1);
-    for (int r = k + 1; r <= rows; ++r) {
-      const double l = at(r, k) * inv;
-      at(r, k) = l;
-      if (l == 0.0) continue;
-      double* row = &at(r, k + 1);
-      for (int c = 0; c < cols - k; ++c) row[c] -= l * pivot_row[c];
-    }
-  }
-  // By columns: lower_[k * kl + (r - k - 1)] = L(r, k); upper_[k * (kl + ku + 1) + (r - k + kl + ku)]
-  // = U(r, k) for r < k, and 1 / U(k, k) in the last place.
-  const int wu = kl_ + ku_ + 1;
-  lower_.assign(static_cast<std::size_t>(n_) * kl_, 0.0);
-  upper_.assign(static_cast<std::size_t>(n_) * wu, 0.0);
-  for (int k = 0; k < n_; ++k) {
-    for (int r = k + 1; r <= std::min(n_ - 1, k + kl_); ++r)
-      lower_[static_cast<std::size_t>(k) * kl_ + (r - k - 1)] = at(r, k);
-    for (int r = std::max(0, k - kl_ - ku_); r < k; ++r)
-      upper_[static_cast<std::size_t>(k) * wu + (r - k + kl_ + ku_)] = at(r, k);
-    upper_[static_cast<std::size_t>(k) * wu + kl_ + ku_] = 1.0 / at(k, k);
-  }
-  std::vector<double>().swap(a_);  // the rows are not needed for solving
-  return true;
+  const lapack_int info = LAPACKE_dgbtrf(LAPACK_COL_MAJOR, n_, n_, kl_, ku_, ab_.data(), ld_, pivot_.data());
+  if (info < 0) throw std::logic_error("BandLU: LAPACKE_dgbtrf rejected argument " + std::to_string(-info));
+  return info == 0;  // info > 0: U(info, info) is exactly zero
 }
 
 void BandLU::solve(double* b) const {
-  for (int k = 0; k < n_; ++k) {
-    if (pivot_[k] != k) std::swap(b[k], b[pivot_[k]]);
-    const int m = std::min(n_ - 1 - k, kl_);
-    const double bk = b[k];
-    const double* l = &lower_[static_cast<std::size_t>(k) * kl_];
-    double* t = b + k + 1;
-    for (int r = 0; r < m; ++r) t[r] -= l[r] * bk;
-  }
-  const int wu = kl_ + ku_ + 1;
-  for (int k = n_ - 1; k >= 0; --k) {
-    const double* u = &upper_[static_cast<std::size_t>(k) * wu];
-    const double bk = b[k] * u[kl_ + ku_];
-    b[k] = bk;
-    const int first = std::max(0, k - kl_ - ku_);
-    const double* uc = u + (first - k + kl_ + ku_);
-    double* t = b + first;
-    for (int r = 0; r < k - first; ++r) t[r] -= uc[r] * bk;
-  }
+  const lapack_int info = LAPACKE_dgbtrs(LAPACK_COL_MAJOR, 'N', n_, kl_, ku_, 1, ab_.data(), ld_, pivot_.data(), b, n_);
+  if (info != 0) throw std::logic_error("BandLU: LAPACKE_dgbtrs rejected argument " + std::to_string(-info));
 }
 
 void CoarseLines::set(std::vector<int> lines) {

@@ -20,23 +20,21 @@
 
 namespace cosim::grid {
 
-// Banded LU factorisation with partial pivoting (the scheme of LAPACK's
-// dgbtrf/dgbtrs): kl sub- and ku super-diagonals, fill up to kl + ku above.
-// The factors are kept by columns, so that both substitutions are
-// contiguous multiply-adds.
+// Banded LU factorisation with partial pivoting by LAPACK (dgbtrf, dgbtrs
+// through LAPACKE): kl sub- and ku super-diagonals, in LAPACK's band storage
+// with kl extra rows for the fill of the row interchanges.
 class BandLU {
  public:
   void resize(int n, int kl, int ku);
-  double& at(int r, int c) { return a_[static_cast<std::size_t>(r) * w_ + (c - r + kl_)]; }
+  // Entry (r, c) of the matrix, |r - c| within the band; before factor().
+  double& at(int r, int c) { return ab_[static_cast<std::size_t>(c) * ld_ + (kl_ + ku_ + r - c)]; }
   bool factor();  // false when singular
   void solve(double* b) const;
 
  private:
-  int n_ = 0, kl_ = 0, ku_ = 0, w_ = 0;
-  std::vector<double> a_;      // rows, during the assembly and the factorisation
-  std::vector<double> lower_;  // column k: the multipliers of rows k + 1 .. k + kl
-  std::vector<double> upper_;  // column k: U(k - kl - ku .. k - 1, k), then 1 / U(k, k)
-  std::vector<int> pivot_;
+  int n_ = 0, kl_ = 0, ku_ = 0, ld_ = 0;
+  std::vector<double> ab_;  // column-major band: the matrix, then its factors
+  std::vector<int> pivot_;  // LAPACK's row interchanges (1-based)
 };
 
 // Coarse lines in one index direction: their fine indices (increasing) and
