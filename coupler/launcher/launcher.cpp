@@ -295,7 +295,8 @@ CaseSummary validate_case(const Config& root) {
   return c;
 }
 
-std::string validate_participants(const CaseSummary& c, const std::string& case_file, const std::string& case_dir) {
+std::string validate_participants(const CaseSummary& c, const std::string& case_file, const std::string& case_dir,
+                                  const std::string& shown_case_file) {
   std::string messages;
   // The air each side reads, as it reports it (a participant that does not
   // report it is not checked).
@@ -303,7 +304,8 @@ std::string validate_participants(const CaseSummary& c, const std::string& case_
   int side = 0;
   for (const std::string& exe : {c.fluid_executable, c.structure_executable}) {
     std::string text;
-    const int status = run_captured({exe, "--case", case_file, "--validate"}, {{"COSIM_CASE_DIR", case_dir}}, text);
+    const int status = run_captured({exe, "--case", case_file, "--validate"},
+                                     {{"COSIM_CASE_DIR", case_dir}, {"COSIM_CASE_NAME", shown_case_file}}, text);
     if (status != 0) {
       messages += text.empty() ? fs::path(exe).filename().string() + " rejected the case (" +
                                      describe_status(status) + ")\n"

@@ -25,8 +25,10 @@ CaseSummary validate_case(const Config& root);
 // Runs `EXE --case FILE --validate` for both participants; returns their
 // messages (empty when both accept the case), and a message naming both paths
 // when the air the two report reading differs (cosim/air_settings.hpp).
+// `shown_case_file` is the name their messages give the case: the user's file,
+// not the resolved copy they read (environment COSIM_CASE_NAME).
 std::string validate_participants(const CaseSummary& c, const std::string& resolved_case_file,
-                                  const std::string& case_dir);
+                                  const std::string& case_dir, const std::string& shown_case_file);
 
 struct LaunchOptions {
   std::string run_dir;

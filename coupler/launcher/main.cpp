@@ -143,7 +143,8 @@ int main(int argc, char** argv) {
     std::string resolved = scratch + "/case.json";
     write_text_file(resolved, root.document().dump(2) + "\n");
     std::string case_dir = std::filesystem::absolute(case_file).parent_path().string();
-    std::string problems = validate_participants(summary, resolved, case_dir);
+    std::string problems = validate_participants(summary, resolved, case_dir,
+                                                 overrides.empty() ? case_file : case_file + " with --set");
     if (!problems.empty()) {
       std::cerr << "cosim: " << case_file << " is not valid:\n" << problems;
       remove_scratch_dir(scratch);

@@ -82,11 +82,10 @@ int participant_main(int argc, char** argv, const std::string& program, Role rol
     section.check_unknown();
     root.optional_section("coupling").check_unknown();
     root.section("run").check_unknown();
-  } catch (const ConfigError& e) {
-    log::error("case file " + args.case_file + ": " + e.what());
-    return 2;
   } catch (const std::exception& e) {
-    log::error("case file " + args.case_file + ": " + e.what());
+    // The launcher names the user's case file (it hands over a resolved copy).
+    const char* shown = std::getenv("COSIM_CASE_NAME");
+    log::error("case file " + (shown && *shown ? std::string(shown) : args.case_file) + ": " + e.what());
     return 2;
   }
   if (args.validate) {

@@ -136,9 +136,13 @@ class CaseErrors(unittest.TestCase):
     def test_misspelt_key_names_its_path(self):
         case = harness.oscillator_case(0.01)
         case["structure"]["shape"]["nodez"] = 5
-        r = self.validate(case)
+        path = harness.write_case(harness.workdir(self), case)
+        r = subprocess.run([harness.COSIM, "validate", path], capture_output=True, text=True, timeout=30)
         self.assertEqual(r.returncode, 2)
         self.assertIn("structure.shape.nodez: unknown key", r.stderr)
+        # The participant names the user's file, not the launcher's resolved copy of it.
+        self.assertIn("case file " + path + ": structure.shape.nodez", r.stderr)
+        self.assertNotIn("/case.json:", r.stderr.replace(path + ":", ""))
 
     def test_out_of_range_and_wrong_type(self):
         case = harness.oscillator_case(0.01)
