@@ -1,6 +1,6 @@
 #include "cosim/grid/grid_file.hpp"
 
-#include <hdf5.h>
+#include "cosim/h5_handle.hpp"
 
 #include <stdexcept>
 #include <vector>
@@ -9,54 +9,46 @@ namespace cosim::grid {
 
 struct GridFile::Impl {
   std::string name;
-  hid_t file = -1, group = -1;
-  hid_t x = -1, y = -1;
-  hid_t series[6] = {-1, -1, -1, -1, -1, -1};  // time, iterations, min_jacobian, wall angle, skewness, aspect
+  // Closed in reverse order of declaration: the datasets, then the group and the file.
+  H5Handle file, group;
+  H5Handle x, y;
+  H5Handle series[6];  // time, iterations, min_jacobian, wall angle, skewness, aspect
   hsize_t frames = 0, ni1 = 0, nj1 = 0;
 
   void check(herr_t status, const char* what) const {
     if (status < 0) throw std::runtime_error(name + ": HDF5 error while " + what);
   }
-  hid_t create(const char* path, int rank, const hsize_t* dims, const char* unit) {
+  H5Handle create(const char* path, int rank, const hsize_t* dims, const char* unit) {
     hsize_t start[3] = {0, dims[1], rank > 2 ? dims[2] : 0}, maxd[3] = {H5S_UNLIMITED, dims[1], start[2]};
     hsize_t chunk[3] = {static_cast<hsize_t>(rank == 1 ? 256 : 1), dims[1], rank > 2 ? dims[2] : 0};
-    hid_t space = H5Screate_simple(rank, start, maxd);
-    hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
+    H5Handle space = h5_space(H5Screate_simple(rank, start, maxd));
+    H5Handle plist = h5_plist(H5Pcreate(H5P_DATASET_CREATE));
     H5Pset_chunk(plist, rank, chunk);
-    hid_t set = H5Dcreate2(group, path, H5T_IEEE_F64LE, space, H5P_DEFAULT, plist, H5P_DEFAULT);
-    H5Pclose(plist);
-    H5Sclose(space);
-    if (set < 0) throw std::runtime_error(name + ": cannot create /grid/" + path);
+    H5Handle set = h5_dataset(H5Dcreate2(group, path, H5T_IEEE_F64LE, space, H5P_DEFAULT, plist, H5P_DEFAULT));
+    if (!set.valid()) throw std::runtime_error(name + ": cannot create /grid/" + path);
     attribute(set, "unit", unit);
     return set;
   }
   void attribute(hid_t obj, const char* key, const std::string& value) {
-    hid_t type = H5Tcopy(H5T_C_S1);
+    H5Handle type = h5_type(H5Tcopy(H5T_C_S1));
     H5Tset_size(type, value.size() + 1);
-    hid_t space = H5Screate(H5S_SCALAR);
-    hid_t a = H5Acreate2(obj, key, type, space, H5P_DEFAULT, H5P_DEFAULT);
+    H5Handle space = h5_space(H5Screate(H5S_SCALAR));
+    H5Handle a = h5_attribute(H5Acreate2(obj, key, type, space, H5P_DEFAULT, H5P_DEFAULT));
     check(H5Awrite(a, type, value.c_str()), "writing an attribute");
-    H5Aclose(a);
-    H5Sclose(space);
-    H5Tclose(type);
   }
   void attribute(hid_t obj, const char* key, long value) {
-    hid_t space = H5Screate(H5S_SCALAR);
-    hid_t a = H5Acreate2(obj, key, H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT);
+    H5Handle space = h5_space(H5Screate(H5S_SCALAR));
+    H5Handle a = h5_attribute(H5Acreate2(obj, key, H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT));
     check(H5Awrite(a, H5T_NATIVE_LONG, &value), "writing an attribute");
-    H5Aclose(a);
-    H5Sclose(space);
   }
   void append(hid_t set, int rank, const double* data) {
     hsize_t dims[3] = {frames + 1, ni1, nj1};
     check(H5Dset_extent(set, dims), "extending a dataset");
-    hid_t file_space = H5Dget_space(set);
+    H5Handle file_space = h5_space(H5Dget_space(set));
     hsize_t offset[3] = {frames, 0, 0}, count[3] = {1, ni1, nj1};
     H5Sselect_hyperslab(file_space, H5S_SELECT_SET, offset, nullptr, count, nullptr);
-    hid_t mem = H5Screate_simple(rank, count, nullptr);
+    H5Handle mem = h5_space(H5Screate_simple(rank, count, nullptr));
     check(H5Dwrite(set, H5T_NATIVE_DOUBLE, mem, file_space, H5P_DEFAULT, data), "writing a frame");
-    H5Sclose(mem);
-    H5Sclose(file_space);
   }
 };
 
@@ -65,9 +57,10 @@ GridFile::GridFile(const std::string& file, const SurfaceLayout& layout, int nj)
   m.name = file;
   m.ni1 = layout.ni + 1;
   m.nj1 = nj + 1;
-  m.file = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (m.file < 0) throw std::runtime_error(file + ": cannot create the grid file");
-  m.group = H5Gcreate2(m.file, "grid", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  m.file = h5_file(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+  if (!m.file.valid()) throw std::runtime_error(file + ": cannot create the grid file");
+  m.group = h5_group(H5Gcreate2(m.file, "grid", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  if (!m.group.valid()) throw std::runtime_error(file + ": cannot create the group /grid");
   m.attribute(m.group, "ni", static_cast<long>(layout.ni));
   m.attribute(m.group, "nj", static_cast<long>(nj));
   m.attribute(m.group, "surface_cells", static_cast<long>(layout.surface_cells));
@@ -81,15 +74,7 @@ GridFile::GridFile(const std::string& file, const SurfaceLayout& layout, int nj)
   for (int k = 0; k < 6; ++k) m.series[k] = m.create(names[k], 1, d1, units[k]);
 }
 
-GridFile::~GridFile() {
-  Impl& m = *impl_;
-  for (hid_t s : m.series)
-    if (s >= 0) H5Dclose(s);
-  if (m.x >= 0) H5Dclose(m.x);
-  if (m.y >= 0) H5Dclose(m.y);
-  if (m.group >= 0) H5Gclose(m.group);
-  if (m.file >= 0) H5Fclose(m.file);
-}
+GridFile::~GridFile() = default;
 
 void GridFile::append(double time, const StructuredGrid& g, int iterations, const QualityReport& q) {
   Impl& m = *impl_;
