@@ -13,7 +13,8 @@ add_library(cosim_common
   src/geometry.cpp
   src/shape_sequence.cpp
   src/mapping.cpp
-  src/interrupt.cpp)
+  src/interrupt.cpp
+  src/state_archive.cpp)
 target_include_directories(cosim_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cosim_common PUBLIC nlohmann_json::nlohmann_json hdf5::hdf5 Eigen3::Eigen)
 

@@ -22,8 +22,19 @@ add_library(cosim_coupler
   src/participant_main.cpp
   src/coupling_settings.cpp
   src/progress.cpp
-  src/run_status.cpp)
+  src/run_status.cpp
+  src/restart.cpp
+  src/checkpoints.cpp)
 target_include_directories(cosim_coupler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# A restart checkpoint names the source it was built from (docs/restart.md);
+# the build itself is told by a hash of the executable, computed at run time.
+execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE COSIM_SOURCE_DESCRIPTION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT COSIM_SOURCE_DESCRIPTION)
+  set(COSIM_SOURCE_DESCRIPTION "unknown")
+endif()
+set_source_files_properties(src/restart.cpp PROPERTIES COMPILE_DEFINITIONS
+                            COSIM_SOURCE_DESCRIPTION="${COSIM_SOURCE_DESCRIPTION}")
 target_link_libraries(cosim_coupler PUBLIC cosim_proto cosim_common Eigen3::Eigen)
 
 add_library(cosim_launcher STATIC launcher/launcher.cpp launcher/run_directory.cpp launcher/sweep.cpp)

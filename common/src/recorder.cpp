@@ -36,6 +36,14 @@ Recorder::Recorder(const std::string& file, int flush_every) : file_(file), flus
   check(H5Fflush(handle_, H5F_SCOPE_GLOBAL), "flushing " + file_);
 }
 
+Recorder::Recorder(const std::string& file, int flush_every, const RowCounts& rows)
+    : file_(file), flush_every_(flush_every), flushed_rows_(true), continuing_(true), continue_rows_(rows) {
+  if (flush_every < 1) throw std::invalid_argument("Recorder: flush_every must be >= 1");
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  handle_ = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (handle_ < 0) throw std::runtime_error("cannot open the records '" + file + "' to continue them");
+}
+
 Recorder::~Recorder() {
   try {
     flush();
@@ -60,6 +68,17 @@ hid_t Recorder::ensure_parent_groups(const std::string& path) {
 Recorder::SeriesId Recorder::series(const std::string& path, const std::string& unit, std::size_t width,
                                     const std::string& description) {
   ensure_parent_groups(path);
+  if (continuing_ && H5Lexists(handle_, path.c_str(), H5P_DEFAULT) > 0) {
+    auto kept = continue_rows_.find(path);
+    if (kept == continue_rows_.end())
+      throw std::runtime_error("continuing " + file_ + ": the checkpoint has no row count for " + path);
+    hid_t dataset = H5Dopen2(handle_, path.c_str(), H5P_DEFAULT);
+    if (dataset < 0) throw std::runtime_error("HDF5: cannot open dataset " + path + " in " + file_);
+    hsize_t extent[2] = {kept->second, width};
+    check(H5Dset_extent(dataset, extent), "cutting " + path + " to its rows at the checkpoint");
+    series_.push_back(Series{path, width, dataset, kept->second});
+    return series_.size() - 1;
+  }
   int rank = width == 0 ? 1 : 2;
   hsize_t dims[2] = {0, width}, maxdims[2] = {H5S_UNLIMITED, width};
   hsize_t chunk[2] = {width == 0 ? 1024u : std::max<hsize_t>(1, 8192 / std::max<std::size_t>(width, 1)), width};
@@ -120,10 +139,26 @@ void Recorder::flush() {
   steps_since_flush_ = 0;
 }
 
+Recorder::RowCounts Recorder::rows() {
+  flush();
+  RowCounts counts;
+  for (const auto& s : series_) counts[s.path] = s.written;
+  return counts;
+}
+
+bool Recorder::exists(const std::string& path) {
+  return H5Lexists(handle_, path.c_str(), H5P_DEFAULT) > 0;
+}
+
+void Recorder::remove(const std::string& path) {
+  if (exists(path)) check(H5Ldelete(handle_, path.c_str(), H5P_DEFAULT), "removing " + path);
+}
+
 void Recorder::write_matrix(const std::string& path, const std::string& unit, const std::vector<double>& values,
                             std::size_t rows, std::size_t cols, const std::string& description) {
   if (values.size() != rows * std::max<std::size_t>(cols, 1)) throw std::invalid_argument("Recorder::write_matrix: size mismatch for " + path);
   ensure_parent_groups(path);
+  if (continuing_) remove(path);
   hsize_t dims[2] = {rows, cols};
   hid_t space = H5Screate_simple(cols == 0 ? 1 : 2, dims, nullptr);
   hid_t dataset = H5Dcreate2(handle_, path.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);

@@ -41,6 +41,15 @@ RunSettings RunSettings::parse(const Config& run) {
                                     number(length / s.dt_max) + " steps, more than the limit " + number(kMaxSteps));
   s.record_every = static_cast<int>(run.integer_or("record_every", 1, 1, 1000000));
   s.flush_every = static_cast<int>(run.integer_or("flush_every", 100, 1, 1000000));
+  if (run.has("checkpoint_every_s")) {
+    s.checkpoint_every = run.real("checkpoint_every_s", Bounds::positive());
+    // As for the step: an interval below the time's resolution would ask for a
+    // checkpoint at every window.
+    if (s.checkpoint_every < kMinRelativeStep * t_scale)
+      throw run.error("checkpoint_every_s", "value " + number(s.checkpoint_every) +
+                                                " s is below the resolution of the run's time, " +
+                                                number(kMinRelativeStep * t_scale) + " s");
+  }
   return s;
 }
 

@@ -2,6 +2,8 @@
 
 #include "cosim/air_settings.hpp"
 #include "cosim/interrupt.hpp"
+#include "cosim/messages.hpp"
+#include "cosim/restart.hpp"
 #include "cosim/run_status.hpp"
 #include "processes.hpp"
 #include "run_directory.hpp"
@@ -15,7 +17,9 @@
 #include <nlohmann/json.hpp>
 #include <zmq.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -327,6 +331,36 @@ std::string validate_participants(const CaseSummary& c, const std::string& case_
   return messages;
 }
 
+std::string checkpoint_to_continue(const std::string& run_dir, const Config& root, const CaseSummary& c) {
+  std::optional<CheckpointInfo> latest = latest_complete_checkpoint(run_dir);
+  if (!latest)
+    throw std::runtime_error("no complete checkpoint in " + checkpoints_dir(run_dir) +
+                             " (the case writes them with run.checkpoint_every_s)");
+  const double tolerance = 1e-9 * std::max(1.0, std::abs(latest->t));
+  if (c.run.t_end <= latest->t + tolerance)
+    throw std::runtime_error(std::string(latest->final ? "the run is finished" : "its latest checkpoint is") +
+                             " at t = " + std::to_string(latest->t) + " s (" + latest->dir +
+                             "): give a later end with --t-end");
+  std::string why;
+  for (const auto& [role, exe] : {std::pair<std::string, std::string>{"fluid", c.fluid_executable},
+                                  {"structure", c.structure_executable}}) {
+    RestartIdentity here{role,          fs::path(exe).filename().string(), build_id_of(exe), source_description(),
+                         case_hash(root.document()), proto::kVersion};
+    const nlohmann::json& part = latest->manifest["parts"].value(role, nlohmann::json::object());
+    const std::string differs = restart_mismatch(part, here);
+    if (!differs.empty()) why += "\n  the " + role + "'s part: " + differs;
+  }
+  if (!why.empty()) throw std::runtime_error("checkpoint " + latest->dir + " cannot continue this run:" + why);
+  // Torn checkpoints after it (a crash during their writes) would be in the way.
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(checkpoints_dir(run_dir), ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("step-", 0) == 0 && std::strtol(name.c_str() + 5, nullptr, 10) > latest->step)
+      fs::remove_all(entry.path(), ec);
+  }
+  return latest->dir;
+}
+
 int launch(const CaseSummary& c, const LaunchOptions& o) {
   std::string endpoint = c.coupling.endpoint;
   if (endpoint == "auto")
@@ -382,19 +416,22 @@ int launch(const CaseSummary& c, const LaunchOptions& o) {
   }
   for (Child* child : children) {
     const std::string& exe = child == &fluid ? c.fluid_executable : c.structure_executable;
-    child->pid = spawn({exe, "--case", o.resolved_case_file, "--endpoint", endpoint, "--out", o.run_dir},
-                       child == &fluid ? fluid_env : structure_env, child->log_file);
+    std::vector<std::string> argv{exe, "--case", o.resolved_case_file, "--endpoint", endpoint, "--out", o.run_dir};
+    if (!o.restart_dir.empty()) argv.insert(argv.end(), {"--restart", o.restart_dir});
+    child->pid = spawn(argv, child == &fluid ? fluid_env : structure_env, child->log_file);
     child->running = true;
   }
   write_text_file(o.run_dir + "/processes.json",
                   nlohmann::json({{"launcher", ::getpid()},
                                   {"fluid", {{"pid", fluid.pid}, {"program", fluid.program}}},
                                   {"structure", {{"pid", structure.pid}, {"program", structure.program}}},
-                                  {"endpoint", endpoint}})
+                                  {"endpoint", endpoint},
+                                  {"case_dir", o.case_dir}})
                           .dump(2) +
                       "\n");
   std::cout << "cosim: " << fluid.program << " (fluid) and " << structure.program << " (structure) on " << endpoint
             << (curve ? " (CURVE)" : "") << "\ncosim: run directory " << o.run_dir << std::endl;
+  if (!o.restart_dir.empty()) std::cout << "cosim: continuing from " << o.restart_dir << std::endl;
 
   struct stat run_dir_at_start{};
   ::stat(o.run_dir.c_str(), &run_dir_at_start);

@@ -33,6 +33,7 @@ struct LaunchOptions {
   std::string resolved_case_file;  // inside run_dir
   std::string scratch_dir;         // holds the ipc sockets
   std::string case_dir;            // directory of the original case file (relative paths)
+  std::string restart_dir;         // a checkpoint both participants continue from (cosim restart)
 };
 
 // Starts both, supervises them, returns the launcher's exit status.
@@ -40,5 +41,11 @@ int launch(const CaseSummary& c, const LaunchOptions& options);
 
 // Finds an executable named by a case file: a path, a sibling of cosim, or on PATH.
 std::string find_executable(const std::string& name);
+
+// cosim restart: the complete checkpoint of RUN_DIR that continues its case
+// `root` (run.t_end_s possibly changed); throws std::runtime_error saying why
+// none can: no complete checkpoint, a finished run not extended, or a
+// checkpoint of another build, case or protocol version (restart.hpp).
+std::string checkpoint_to_continue(const std::string& run_dir, const Config& root, const CaseSummary& c);
 
 }  // namespace cosim::launcher

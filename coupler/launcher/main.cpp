@@ -3,6 +3,7 @@
 //
 //   cosim run CASE.json [--out DIR] [--overwrite] [--set PATH=VALUE]...
 //   cosim validate CASE.json [--set PATH=VALUE]...
+//   cosim restart RUN_DIR [--t-end T]
 //   cosim sweep SWEEP.json [--out DIR] [--jobs N]
 //   cosim sweep SWEEP.json --slurm [--out DIR] [--partition P] [--time T] [--sbatch-arg ARG]...
 //   cosim sweep --collect DIR
@@ -17,7 +18,10 @@
 #include "run_directory.hpp"
 #include "sweep.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 using namespace cosim;
@@ -28,6 +32,7 @@ namespace {
 void usage() {
   std::cerr << "usage: cosim run CASE.json [--out DIR] [--overwrite] [--set PATH=VALUE]...\n"
                "       cosim validate CASE.json [--set PATH=VALUE]...\n"
+               "       cosim restart RUN_DIR [--t-end T]\n"
                "       cosim sweep SWEEP.json [--out DIR] [--jobs N]\n"
                "       cosim sweep SWEEP.json --slurm [--out DIR] [--partition P] [--time T] [--sbatch-arg ARG]...\n"
                "       cosim sweep --collect DIR\n"
@@ -111,10 +116,95 @@ int sweep_main(int argc, char** argv) {
   }
 }
 
+// Validates the case `root` (read from `case_file`) and its participants, then
+// (unless `validate_only`) runs it in `out_dir`: a new run directory, or the
+// run `restart` continues. Returns the exit status.
+int check_and_launch(const Config& root, const std::string& case_file, std::string out_dir, bool overwrite,
+                     bool validate_only, bool restart, std::string case_dir = "") {
+  std::string scratch;
+  try {
+    CaseSummary summary = validate_case(root);
+    const std::string checkpoint = restart ? checkpoint_to_continue(out_dir, root, summary) : "";
+    scratch = make_scratch_dir();
+    std::string resolved = scratch + "/case.json";
+    write_text_file(resolved, root.document().dump(2) + "\n");
+    if (case_dir.empty()) case_dir = std::filesystem::absolute(case_file).parent_path().string();
+    std::string problems = validate_participants(summary, resolved, case_dir);
+    if (!problems.empty()) {
+      std::cerr << "cosim: " << case_file << " is not valid:\n" << problems;
+      remove_scratch_dir(scratch);
+      return 2;
+    }
+    if (validate_only) {
+      std::cout << "cosim: " << case_file << " is valid\n";
+      remove_scratch_dir(scratch);
+      return 0;
+    }
+    if (!restart) {
+      if (out_dir.empty()) out_dir = default_run_dir(case_file);
+      create_run_dir(out_dir, overwrite);
+    }
+    LaunchOptions options{out_dir, out_dir + "/case.json", scratch, case_dir, checkpoint};
+    write_text_file(options.resolved_case_file, root.document().dump(2) + "\n");
+    int status = launch(summary, options);
+    remove_scratch_dir(scratch);
+    return status;
+  } catch (const ConfigError& e) {
+    std::cerr << "cosim: " << case_file << ": " << e.what() << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "cosim: " << e.what() << "\n";
+  }
+  if (!scratch.empty()) remove_scratch_dir(scratch);
+  return 2;
+}
+
+// cosim restart RUN_DIR [--t-end T]: the run's own case (RUN_DIR/case.json),
+// from its latest complete checkpoint. Nothing of the case may change but its
+// end (docs/restart.md): `--set run.t_end_s=T` is --t-end, any other --set is refused.
+int restart_main(int argc, char** argv) {
+  const std::string run_dir = argv[2];
+  std::vector<std::string> overrides;
+  for (int i = 3; i < argc; ++i) {
+    std::string arg = argv[i];
+    if ((arg == "--t-end" || arg == "--set") && i + 1 < argc) {
+      std::string value = argv[++i];
+      const std::string key = "run.t_end_s=";
+      if (arg == "--set" && value.rfind(key, 0) != 0) {
+        std::cerr << "cosim: restart: --set " << value
+                  << " is refused: a restart continues the run's own case, whose only value that may change is "
+                     "its end, run.t_end_s (--t-end T)\n";
+        return 2;
+      }
+      overrides.push_back(arg == "--set" ? value : key + value);
+    } else {
+      std::cerr << "cosim: unknown or incomplete argument '" << arg << "'\n";
+      usage();
+      return 2;
+    }
+  }
+  install_interrupt_handlers();
+  const std::string case_file = run_dir + "/case.json";
+  if (!std::filesystem::is_regular_file(case_file)) {
+    std::cerr << "cosim: restart: " << run_dir << " holds no run (no case.json)\n";
+    return 2;
+  }
+  // Relative paths in the case are relative to where the first run's case file was.
+  std::ifstream processes(run_dir + "/processes.json");
+  nlohmann::json launched = nlohmann::json::parse(processes, nullptr, false);
+  const std::string case_dir = launched.is_object() ? launched.value("case_dir", "") : "";
+  try {
+    return check_and_launch(Config::load(case_file, overrides), case_file, run_dir, false, false, true, case_dir);
+  } catch (const std::exception& e) {
+    std::cerr << "cosim: " << case_file << ": " << e.what() << "\n";
+    return 2;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc >= 3 && std::string(argv[1]) == "sweep") return sweep_main(argc, argv);
+  if (argc >= 3 && std::string(argv[1]) == "restart") return restart_main(argc, argv);
   if (argc < 3 || (std::string(argv[1]) != "run" && std::string(argv[1]) != "validate")) {
     usage();
     return 2;
@@ -135,37 +225,13 @@ int main(int argc, char** argv) {
     }
   }
   install_interrupt_handlers();
-  std::string scratch;
   try {
-    Config root = Config::load(case_file, overrides);
-    CaseSummary summary = validate_case(root);
-    scratch = make_scratch_dir();
-    std::string resolved = scratch + "/case.json";
-    write_text_file(resolved, root.document().dump(2) + "\n");
-    std::string case_dir = std::filesystem::absolute(case_file).parent_path().string();
-    std::string problems = validate_participants(summary, resolved, case_dir);
-    if (!problems.empty()) {
-      std::cerr << "cosim: " << case_file << " is not valid:\n" << problems;
-      remove_scratch_dir(scratch);
-      return 2;
-    }
-    if (command == "validate") {
-      std::cout << "cosim: " << case_file << " is valid\n";
-      remove_scratch_dir(scratch);
-      return 0;
-    }
-    if (out_dir.empty()) out_dir = default_run_dir(case_file);
-    create_run_dir(out_dir, overwrite);
-    LaunchOptions options{out_dir, out_dir + "/case.json", scratch, case_dir};
-    write_text_file(options.resolved_case_file, root.document().dump(2) + "\n");
-    int status = launch(summary, options);
-    remove_scratch_dir(scratch);
-    return status;
+    return check_and_launch(Config::load(case_file, overrides), case_file, out_dir, overwrite, command == "validate",
+                            false);
   } catch (const ConfigError& e) {
     std::cerr << "cosim: " << case_file << ": " << e.what() << "\n";
   } catch (const std::exception& e) {
     std::cerr << "cosim: " << e.what() << "\n";
   }
-  if (!scratch.empty()) remove_scratch_dir(scratch);
   return 2;
 }

@@ -44,6 +44,11 @@ InterfaceLoads AddedMassCorrection::corrected(const std::vector<double>& dp) con
   return loads;
 }
 
+void AddedMassCorrection::archive(StateArchive& a) {
+  auto s = a.scope("added_mass");
+  a.field("normal_acceleration_m_s2", acceleration_);
+}
+
 void AddedMassCorrection::window_closed(const InterfaceState& before, const InterfaceState& after, double dt) {
   if (enabled_) acceleration_ = normal_acceleration(before, after, dt);
 }

@@ -12,6 +12,7 @@
 #include "cosim/adapters.hpp"
 #include "cosim/coupling_settings.hpp"
 #include "cosim/interface_state.hpp"
+#include "cosim/state_archive.hpp"
 
 #include <vector>
 
@@ -35,6 +36,8 @@ class AddedMassCorrection {
   // The window from `before` to `after` (dt long) has converged: its normal
   // acceleration corrects the next window's loads.
   void window_closed(const InterfaceState& before, const InterfaceState& after, double dt);
+  // Restart: the last window's acceleration (saved or loaded).
+  void archive(StateArchive& a);
 
  private:
   bool enabled_;

@@ -13,8 +13,8 @@
 //   implicit (implicit_scheme.cpp): serial iterations to convergence.
 //
 // A parallel-implicit scheme (both sides send at once, the convergence
-// measure over loads and state) is a third pair of strategies; restart saves
-// the engine's TimeWindow with each strategy's state.
+// measure over loads and state) is a third pair of strategies; a restart
+// checkpoint saves the engine's TimeWindow with each strategy's archive().
 #pragma once
 
 #include "cosim/adapters.hpp"
@@ -22,6 +22,7 @@
 #include "cosim/messages.hpp"
 #include "cosim/participant.hpp"
 #include "cosim/recorder.hpp"
+#include "cosim/state_archive.hpp"
 #include "time_window.hpp"
 
 #include <memory>
@@ -59,6 +60,8 @@ class FluidStrategy {
   virtual void add_progress(ProgressValues& values, const TimeWindow& w) const = 0;
   // The run is over (log what the user should know).
   virtual void finish() const = 0;
+  // Restart: the scheme's state between windows (saved or loaded).
+  virtual void archive(StateArchive& /*a*/) {}
 };
 
 // The structure side follows the fluid's messages.
@@ -86,6 +89,7 @@ class StructureStrategy {
   // `next` is the message that closed it.
   virtual void closed(const TimeWindow& w, long iterations, const proto::Message& next, const RunSettings& run) = 0;
   virtual void add_progress(ProgressValues& values, const TimeWindow& w) const = 0;
+  virtual void archive(StateArchive& /*a*/) {}
 };
 
 // "LOADS of step 4": how errors name a received message.

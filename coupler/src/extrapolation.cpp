@@ -13,6 +13,12 @@ std::vector<double> LoadsExtrapolation::first_iterate(const std::vector<double>&
   return x;
 }
 
+void LoadsExtrapolation::archive(StateArchive& a) {
+  auto s = a.scope("extrapolation");
+  a.field("dp_before_pa", dp_before_);
+  a.field("dt_before_s", dt_before_);
+}
+
 void LoadsExtrapolation::window_closed(const std::vector<double>& dp, double dt) {
   if (order_ == 1) dp_before_ = dp, dt_before_ = dt;
 }

@@ -10,6 +10,8 @@
 // from it.
 #pragma once
 
+#include "cosim/state_archive.hpp"
+
 #include <vector>
 
 namespace cosim {
@@ -21,6 +23,8 @@ class LoadsExtrapolation {
   std::vector<double> first_iterate(const std::vector<double>& dp, double dt) const;
   // That window has converged: dp and dt become the history.
   void window_closed(const std::vector<double>& dp, double dt);
+  // Restart: the history (saved or loaded).
+  void archive(StateArchive& a);
 
  private:
   int order_;

@@ -7,8 +7,15 @@
 //            -> the scheme judges the new loads (convergence, acceleration);
 //   close    the new loads and state are those of the next window's start;
 // and after the last window BYE with the final loads.
+//
+// Restart checkpoints (checkpoints.hpp) are written at a due window's start,
+// before its record row and its first LOADS: the window, the loads and state
+// at its start, the initial state (start() is given it again on a restart),
+// the scheme's and the solver's state. A restarted run loads them after
+// start() and goes on from that window.
 #include "cosim/coupling_scheme.hpp"
 
+#include "checkpoints.hpp"
 #include "coupling_records.hpp"
 #include "coupling_strategy.hpp"
 #include "cosim/interface_messages.hpp"
@@ -25,25 +32,72 @@ SchemeSummary run_fluid_side(const SchemeContext& c, FluidAdapter& solver) {
   scheme->require(solver);
   SchemeSummary summary;
   WallClock coupling_clock(summary.wall_coupling), solver_clock(summary.wall_solver);
+  Checkpoints checkpoints(c);
+  if (checkpoints.enabled() && !solver.can_save_state())
+    throw CouplingError(proto::ErrorCode::SolverFailure,
+                        "run.checkpoint_every_s: this fluid solver cannot save its state for a restart");
+  StateArchive* resume = c.restart ? c.restart->resume : nullptr;
   TimeWindow w;
   w.t = c.run.t_start;
+  InterfaceState initial, state;  // the state at step 0 (start()'s) and at the window's start
+  std::vector<double> dp;         // the loads at the window's start
+  // The engine's own state at a window start (saved or loaded).
+  auto archive_engine = [&](StateArchive& a) {
+    auto s = a.scope("engine");
+    a.field("step", w.step);
+    a.field("t_s", w.t);
+    a.field("iterations", summary.iterations);
+    a.field("dp_pa", dp);
+    archive_interface_state(a, "state", state);
+    archive_interface_state(a, "initial", initial);
+  };
+  if (resume) archive_engine(*resume), checkpoints.resume(*resume);
+  const InterfaceState saved = state;
 
   coupling_clock.start();
-  const std::size_t n = static_cast<std::size_t>(link.handshake(0, scheme->scheme()));
-  InterfaceState state = state_from_message(link.receive_step({MessageType::State}, w.step, w.t, 0.0));
+  const std::size_t n = static_cast<std::size_t>(link.handshake(0, scheme->scheme(), resume ? w.step : -1));
+  state = state_from_message(link.receive_step({MessageType::State}, w.step, w.t, 0.0));
   coupling_clock.stop();
+  if (resume) {
+    if (!same_state(state, saved))
+      link.fail(proto::ErrorCode::RestartMismatch, "the structure's state at the restart step " +
+                                                       std::to_string(w.step) + " differs from the fluid's checkpoint");
+  } else {
+    initial = state;
+  }
   InterfaceRecord record(c.recorder, n);
   scheme->create_records(c.recorder);
   solver_clock.start();
-  solver.start(c.recorder, state);
-  std::vector<double> dp = solver.loads().dp;  // at the start of the window
+  solver.start(c.recorder, initial);
+  if (resume) {
+    auto s = resume->scope("solver");
+    solver.archive_state(*resume);
+  } else {
+    dp = solver.loads().dp;  // at the start of the window
+  }
   solver_clock.stop();
+  if (resume) {
+    auto s = resume->scope("scheme");
+    scheme->archive(*resume);
+  }
   check_finite(dp, "fluid dp", w.step, n);
 
   for (;;) {
+    const bool last = reached_end(w.t, c.run.t_end);
+    if (checkpoints.due(w, last))
+      checkpoints.write(w, last, [&](StateArchive& a) {
+        {
+          auto s = a.scope("solver");
+          solver.archive_state(a);
+        }
+        {
+          auto s = a.scope("scheme");
+          scheme->archive(a);
+        }
+        archive_engine(a);
+      });
     // Open the window.
     solver_clock.start();
-    const bool last = reached_end(w.t, c.run.t_end);
     w.dt = last ? 0.0 : next_time_step(solver.stable_dt(), c.run, w.t, w.step);
     solver_clock.stop();
     if (last || record_due(w.step, c.run)) {

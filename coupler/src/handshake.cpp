@@ -2,7 +2,7 @@
 // HELLO (protocol version, scheme, role, run token, its name, the interface
 // size); the fluid checks each and answers ACCEPT in the structure's version,
 // or REJECT with the code of the first check that failed. A version, scheme,
-// role, token or size mismatch ends the run here, not at step 1000. Part of
+// role, token, size or restart-step mismatch ends the run here, not at step 1000. Part of
 // Participant (participant.hpp); its receiving and timeouts are participant.cpp's.
 #include "cosim/participant.hpp"
 
@@ -14,7 +14,7 @@ using proto::ErrorCode;
 using proto::Message;
 using proto::MessageType;
 
-long Participant::handshake(long interface_size, const std::string& scheme) {
+long Participant::handshake(long interface_size, const std::string& scheme, long restart_step) {
   const std::string own_role = to_string(options_.role);
   const std::string peer_role = options_.role == Role::Fluid ? "structure" : "fluid";
   const int needed = scheme == "explicit" ? 1 : 2;
@@ -27,6 +27,7 @@ long Participant::handshake(long interface_size, const std::string& scheme) {
     hello.token = options_.token;
     hello.name = options_.name;
     hello.count = interface_size;
+    if (restart_step >= 0) hello.restart_step = restart_step;
     send(hello);
     Message reply = receive_any(options_.handshake_timeout, [] { return std::string("ACCEPT"); });
     if (reply.type == MessageType::Reject)
@@ -68,6 +69,13 @@ long Participant::handshake(long interface_size, const std::string& scheme) {
       reject(ErrorCode::SizeMismatch, "interface of " + std::to_string(hello.count) + " nodes" +
                                           (interface_size > 0 ? ", expected " + std::to_string(interface_size)
                                                               : std::string(", needs >= 2")));
+    const long peer_restart = hello.restart_step.value_or(-1);
+    auto restart_text = [](long step) {
+      return step >= 0 ? "restarts from the checkpoint of step " + std::to_string(step) : std::string("starts anew");
+    };
+    if (peer_restart != restart_step)
+      reject(ErrorCode::RestartMismatch,
+             "the structure " + restart_text(peer_restart) + ", this side " + restart_text(restart_step));
     size_ = hello.count;
     Message accept;
     accept.type = MessageType::Accept;

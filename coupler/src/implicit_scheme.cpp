@@ -83,6 +83,14 @@ class ImplicitFluid : public FluidStrategy {
     values["iterations"] = static_cast<double>(last_iterations_);
   }
 
+  void archive(StateArchive& a) override {
+    auto s = a.scope("implicit");
+    a.field("last_iterations", last_iterations_);
+    a.field("last_residual_pa", last_residual_);
+    extrapolation_.archive(a);
+    acceleration_->archive(a);
+  }
+
   void finish() const override {
     if (acceleration_->restarts() > 0)
       log::info("implicit coupling: " + settings_.acceleration.type + " discarded its secant model " +

@@ -2,7 +2,9 @@
 
 #include "cosim/participant.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 namespace cosim {
@@ -27,6 +29,16 @@ void check_state(const InterfaceState& s, long step, std::size_t n) {
   check_finite(s.u, "structure u", step, n);
   check_finite(s.v, "structure v", step, n);
   check_finite({s.payload_position, s.payload_velocity, s.payload_force}, "payload state", step, 3);
+}
+
+bool same_state(const InterfaceState& a, const InterfaceState& b) {
+  auto same = [](double p, double q) { return std::memcmp(&p, &q, sizeof p) == 0; };
+  auto same_all = [&](const std::vector<double>& p, const std::vector<double>& q) {
+    return p.size() == q.size() && std::equal(p.begin(), p.end(), q.begin(), same);
+  };
+  return same_all(a.x, b.x) && same_all(a.y, b.y) && same_all(a.u, b.u) && same_all(a.v, b.v) &&
+         same(a.payload_position, b.payload_position) && same(a.payload_velocity, b.payload_velocity) &&
+         same(a.payload_force, b.payload_force);
 }
 
 }  // namespace cosim

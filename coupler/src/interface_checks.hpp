@@ -12,5 +12,7 @@ namespace cosim {
 // Throws CouplingError(SOLVER_FAILURE) naming `what`, the step and the node.
 void check_finite(const std::vector<double>& values, const char* what, long step, std::size_t n);
 void check_state(const InterfaceState& s, long step, std::size_t n);
+// Bit for bit the same state (a restarted peer's against a checkpoint).
+bool same_state(const InterfaceState& a, const InterfaceState& b);
 
 }  // namespace cosim

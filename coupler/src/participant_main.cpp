@@ -4,7 +4,10 @@
 #include "cosim/coupling_scheme.hpp"
 #include "cosim/interrupt.hpp"
 #include "cosim/log.hpp"
+#include "cosim/restart.hpp"
 #include "cosim/run_status.hpp"
+#include "cosim/state_archive.hpp"
+#include "checkpoints.hpp"
 #include "wall_clock.hpp"
 
 #include <cstdlib>
@@ -17,12 +20,14 @@ namespace {
 
 struct Arguments {
   std::string case_file, endpoint, out_dir;
+  std::string restart_dir;  // a checkpoint directory to continue from
   std::vector<std::string> overrides;
   bool validate = false;
 };
 
 void usage(const std::string& program) {
-  std::cerr << "usage: " << program << " --case CASE.json --endpoint ENDPOINT --out RUN_DIR [--set PATH=VALUE]...\n"
+  std::cerr << "usage: " << program << " --case CASE.json --endpoint ENDPOINT --out RUN_DIR [--restart CHECKPOINT_DIR]"
+            << " [--set PATH=VALUE]...\n"
             << "       " << program << " --case CASE.json --validate [--set PATH=VALUE]...\n"
             << "Normally started by `cosim run`, which supplies the endpoint and the run token\n"
             << "(environment variable COSIM_RUN_TOKEN).\n";
@@ -46,6 +51,8 @@ bool parse_arguments(int argc, char** argv, Arguments& a) {
       std::string o;
       if (!value(o)) return false;
       a.overrides.push_back(o);
+    } else if (arg == "--restart") {
+      if (!value(a.restart_dir)) return false;
     } else if (arg == "--validate") {
       a.validate = true;
     } else {
@@ -110,8 +117,27 @@ int participant_main(int argc, char** argv, const std::string& program, Role rol
     report.error_text = text;
     report.caused_by_peer = caused_by_peer;
   };
+  RestartPlan restart{args.out_dir, RestartIdentity::of_this_process(role_name, program, root.document()), nullptr};
+  std::optional<StateArchive> resume;
+  if (!args.restart_dir.empty()) {
+    // A part of another build, case or protocol version is refused before
+    // anything is touched (cosim restart checks the same first).
+    try {
+      resume.emplace(StateArchive::load(checkpoint_part(args.restart_dir, role_name)));
+      const std::string why = restart_mismatch(resume->header(), restart.identity);
+      if (!why.empty()) throw std::runtime_error("checkpoint " + args.restart_dir + " cannot continue this run: " + why);
+      restart.resume = &*resume;
+    } catch (const std::exception& e) {
+      log::error(e.what());
+      return 2;
+    }
+  }
   try {
-    Recorder recorder(args.out_dir + "/" + role_name + ".h5", run.flush_every);
+    const std::string records = args.out_dir + "/" + role_name + ".h5";
+    std::unique_ptr<Recorder> record_file =
+        resume ? std::make_unique<Recorder>(records, run.flush_every, checkpoint_rows(*resume))
+               : std::make_unique<Recorder>(records, run.flush_every);
+    Recorder& recorder = *record_file;
     recorder.write_attribute("/", "case", root.document().dump());
     recorder.write_attribute("/", "program", program);
     air->record(recorder);
@@ -127,7 +153,7 @@ int participant_main(int argc, char** argv, const std::string& program, Role rol
     Participant link(options);
     try {
       const auto started = WallClock::Clock::now();
-      report.summary = run_scheme(SchemeContext{link, run, coupling, recorder, progress}, *solver);
+      report.summary = run_scheme(SchemeContext{link, run, coupling, recorder, progress, &restart}, *solver);
       report.wall_total = WallClock::seconds_since(started);
       report.scheme = coupling.scheme;
       report.values = solver->final_values();

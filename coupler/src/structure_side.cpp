@@ -8,9 +8,16 @@
 //   repeat   a later LOADS of the same window (implicit): back to its start;
 //   iterate  advance with the (corrected) loads, send STATE;
 // and the fluid's BYE ends the run with the last record row and a BYE back.
+//
+// Restart checkpoints (checkpoints.hpp) are written when the message of a due
+// window has come and has closed the window before it: the fluid's part is
+// then on disk, and this side's completes the checkpoint (the manifest). A
+// restarted run loads its part after start() and before the handshake, and
+// sends the state of that window's start as its first STATE.
 #include "cosim/coupling_scheme.hpp"
 
 #include "added_mass_correction.hpp"
+#include "checkpoints.hpp"
 #include "coupling_records.hpp"
 #include "coupling_strategy.hpp"
 #include "cosim/interface_messages.hpp"
@@ -58,9 +65,35 @@ SchemeSummary run_structure_side(const SchemeContext& c, StructureAdapter& solve
   correction.install(solver);
   TimeWindow w;
   w.t = c.run.t_start;
+  Checkpoints checkpoints(c);
+  if (checkpoints.enabled() && !solver.can_save_state())
+    throw CouplingError(ErrorCode::SolverFailure,
+                        "run.checkpoint_every_s: this structure solver cannot save its state for a restart");
+  // The engine's own state at a window start (saved or loaded).
+  auto archive_engine = [&](StateArchive& a) {
+    auto s = a.scope("engine");
+    a.field("step", w.step);
+    a.field("t_s", w.t);
+    a.field("iterations", summary.iterations);
+    archive_interface_state(a, "state", state);
+    correction.archive(a);
+  };
+  StateArchive* resume = c.restart ? c.restart->resume : nullptr;
+  if (resume) {
+    {
+      auto s = resume->scope("solver");
+      solver.archive_state(*resume);
+    }
+    {
+      auto s = resume->scope("scheme");
+      scheme->archive(*resume);
+    }
+    archive_engine(*resume);
+    checkpoints.resume(*resume);
+  }
 
   coupling_clock.start();
-  link.handshake(static_cast<long>(n), scheme->scheme());
+  link.handshake(static_cast<long>(n), scheme->scheme(), resume ? w.step : -1);
   InterfaceRecord record(c.recorder, n);
   scheme->create_records(c.recorder);
   link.send(state_message(w.step, w.t, 0.0, state));
@@ -83,6 +116,18 @@ SchemeSummary run_structure_side(const SchemeContext& c, StructureAdapter& solve
     }
     if (m.step != w.step) link.fail(ErrorCode::StepMismatch, describe(m) + ", expected step " + std::to_string(w.step));
     if (!same_time(m.t, w.t)) link.fail(ErrorCode::TimeMismatch, describe(m) + " has t = " + std::to_string(m.t));
+    if (!w.open && checkpoints.due(w, m.type == MessageType::Bye))
+      checkpoints.write(w, m.type == MessageType::Bye, [&](StateArchive& a) {
+        {
+          auto s = a.scope("solver");
+          solver.archive_state(a);
+        }
+        {
+          auto s = a.scope("scheme");
+          scheme->archive(a);
+        }
+        archive_engine(a);
+      });
     if (m.type == MessageType::Bye) {
       if (w.open) link.fail(ErrorCode::UnexpectedType, "BYE during the iterations of step " + std::to_string(w.step));
       finish(c, solver, record, m, w, state);

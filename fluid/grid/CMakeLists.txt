@@ -11,7 +11,8 @@ add_library(cosim_grid
   src/c_grid.cpp
   src/grid_update.cpp
   src/quality.cpp
-  src/grid_file.cpp)
+  src/grid_file.cpp
+  src/grid_archive.cpp)
 target_include_directories(cosim_grid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cosim_grid PUBLIC cosim_common PRIVATE hdf5::hdf5)
 

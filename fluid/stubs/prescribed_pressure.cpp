@@ -22,6 +22,7 @@
 // of the state at the start of each step.
 #include "cosim/mapping.hpp"
 #include "cosim/participant_main.hpp"
+#include "cosim/restart.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -134,6 +135,12 @@ class PrescribedPressure : public FluidAdapter {
   bool can_checkpoint() const override { return true; }
   void save_checkpoint() override { checkpoint_ = {state_, t_, acceleration_}; }
   void restore_checkpoint() override { std::tie(state_, t_, acceleration_) = checkpoint_; }
+  bool can_save_state() const override { return true; }
+  void archive_state(StateArchive& a) override {
+    auto s = a.scope("prescribed_pressure");
+    archive_interface_state(a, "state", state_);
+    a.field("t_s", t_), a.field("acceleration_m_s2", acceleration_);
+  }
 
  private:
   Law law_ = Law::Uniform;

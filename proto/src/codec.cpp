@@ -103,6 +103,7 @@ Message decode_or_throw(const std::vector<zmq::message_t>& frames) {
   switch (m.type) {
     case MessageType::Hello:
       m.token = string_field(h, "token");
+      if (h.contains("restart_step")) m.restart_step = integer_field(h, "restart_step", 0);
       [[fallthrough]];
     case MessageType::Accept:
       m.role = string_field(h, "role");
@@ -192,6 +193,7 @@ std::vector<zmq::message_t> encode(const Message& m) {
   switch (m.type) {
     case MessageType::Hello:
       h["token"] = m.token;
+      if (m.restart_step) h["restart_step"] = *m.restart_step;
       [[fallthrough]];
     case MessageType::Accept:
       h["role"] = m.role;

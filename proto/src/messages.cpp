@@ -26,6 +26,7 @@ const std::pair<ErrorCode, const char*> kCodes[] = {
     {ErrorCode::TimeMismatch, "TIME_MISMATCH"},   {ErrorCode::Timeout, "TIMEOUT"},
     {ErrorCode::PeerLost, "PEER_LOST"},           {ErrorCode::Interrupted, "INTERRUPTED"},
     {ErrorCode::SolverFailure, "SOLVER_FAILURE"}, {ErrorCode::SchemeMismatch, "SCHEME_MISMATCH"},
+    {ErrorCode::RestartMismatch, "RESTART_MISMATCH"},
 };
 }  // namespace
 

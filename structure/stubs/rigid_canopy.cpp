@@ -69,6 +69,11 @@ class RigidCanopy : public StructureAdapter {
   bool can_checkpoint() const override { return true; }
   void save_checkpoint() override { checkpoint_ = {displacement_, velocity_, force_}; }
   void restore_checkpoint() override { std::tie(displacement_, velocity_, force_) = checkpoint_; }
+  bool can_save_state() const override { return true; }
+  void archive_state(StateArchive& a) override {
+    auto s = a.scope("rigid_canopy");
+    a.field("displacement_m", displacement_), a.field("velocity_m_s", velocity_), a.field("force_n", force_);
+  }
 
   bool can_add_interface_mass() const override { return free_; }
   void set_interface_added_mass(const std::vector<double>& mu) override {

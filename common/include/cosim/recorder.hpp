@@ -12,6 +12,7 @@
 #include <hdf5.h>
 
 #include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -21,8 +22,16 @@ class Recorder {
  public:
   using SeriesId = std::size_t;
 
+  // Rows of each series by path (rows()).
+  using RowCounts = std::map<std::string, unsigned long long>;
+
   // Creates (truncates) `file`. Rows are written every `flush_every` end_step()s.
   Recorder(const std::string& file, int flush_every);
+  // Restart (docs/restart.md): opens the existing `file` to continue it from a
+  // checkpoint that had `rows`. A series declared again is cut to its rows
+  // there (a series the checkpoint does not name is an error), fixed data
+  // written again replaces the old, and the rows after the checkpoint are gone.
+  Recorder(const std::string& file, int flush_every, const RowCounts& rows);
   ~Recorder();
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;
@@ -37,6 +46,11 @@ class Recorder {
   // Counts a recorded step; writes the buffered rows every flush_every steps.
   void end_step();
   void flush();
+  // Flushes, then the rows of every series (a checkpoint's record of the file).
+  RowCounts rows();
+  // Removes a dataset or group, when it exists (records after a checkpoint).
+  void remove(const std::string& path);
+  bool exists(const std::string& path);
 
   // Fixed data and metadata.
   void write_matrix(const std::string& path, const std::string& unit, const std::vector<double>& values,
@@ -65,6 +79,8 @@ class Recorder {
   int steps_since_flush_ = 0;
   bool flushed_rows_ = false;  // the first recorded step is on disk
   std::vector<Series> series_;
+  bool continuing_ = false;
+  RowCounts continue_rows_;
 };
 
 // Reads a whole float64 dataset; dims receives its shape. Throws std::runtime_error

@@ -13,6 +13,8 @@
 //              columns of earlier time steps
 #pragma once
 
+#include "cosim/state_archive.hpp"
+
 #include <Eigen/Dense>
 
 #include <memory>
@@ -36,6 +38,9 @@ class Acceleration {
   virtual void end_step() = 0;
   // Times the method discarded its model and restarted (IQN-ILS's safeguard).
   virtual long restarts() const { return 0; }
+  // Restart: what the method keeps from one time step to the next (saved or
+  // loaded between steps); constant relaxation and Aitken keep nothing.
+  virtual void archive(StateArchive& /*a*/) {}
 };
 
 std::unique_ptr<Acceleration> make_acceleration(const AccelerationSettings& settings);

@@ -5,6 +5,7 @@
 
 #include "cosim/interface_state.hpp"
 #include "cosim/recorder.hpp"
+#include "cosim/state_archive.hpp"
 
 #include <map>
 #include <string>
@@ -22,6 +23,16 @@ class Checkpointable {
   virtual bool can_checkpoint() const { return false; }
   virtual void save_checkpoint() {}
   virtual void restore_checkpoint() {}
+
+  // Restart (docs/restart.md): the whole state between two windows, to a
+  // checkpoint file and back; archive_state lists each member once and the
+  // archive saves or loads it (a.saving()). On a restart it is called (to
+  // load) after start(), which has run as for a new run: it must set
+  // everything that evolved since, and whatever a later step reads, so that the
+  // continued run is bit-identical to the uninterrupted one. A solver that
+  // cannot leaves can_save_state() false: run.checkpoint_every_s is refused.
+  virtual bool can_save_state() const { return false; }
+  virtual void archive_state(StateArchive& /*a*/) {}
 };
 
 class StructureAdapter : public Checkpointable {

@@ -34,7 +34,9 @@
 #include "cosim/participant.hpp"
 #include "cosim/progress.hpp"
 #include "cosim/recorder.hpp"
+#include "cosim/restart.hpp"
 #include "cosim/run_settings.hpp"
+#include "cosim/state_archive.hpp"
 
 namespace cosim {
 
@@ -46,12 +48,21 @@ struct SchemeSummary {
   double wall_coupling = 0.0;  // [s] sending, receiving, waiting for the peer
 };
 
+// Restart checkpoints (cosim/restart.hpp, docs/restart.md): where to write
+// them (run.checkpoint_every_s > 0), and the part a restarted run continues from.
+struct RestartPlan {
+  std::string run_dir;
+  RestartIdentity identity;
+  StateArchive* resume = nullptr;  // this side's part of the checkpoint, when restarting
+};
+
 struct SchemeContext {
   Participant& link;
   const RunSettings& run;
   const CouplingSettings& coupling;
   Recorder& recorder;
   ProgressReporter& progress;
+  const RestartPlan* restart = nullptr;  // none: no checkpoints, a new run
 };
 
 // The engine of each side, from the handshake to the BYE.

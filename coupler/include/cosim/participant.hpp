@@ -72,7 +72,10 @@ class Participant {
   // Returns the agreed size; both sides then check every LOADS/STATE against it.
   // `scheme` ("explicit" or "implicit") must match the peer's; it fixes the
   // protocol version of the conversation (explicit: 1, implicit: 2).
-  long handshake(long interface_size, const std::string& scheme = "explicit");
+  // `restart_step` (>= 0) is the checkpoint step a restarted run continues
+  // from: the fluid refuses a structure that restarts from another step, or
+  // starts anew (RESTART_MISMATCH); -1: a new run.
+  long handshake(long interface_size, const std::string& scheme = "explicit", long restart_step = -1);
 
   // Sends `m` stamped with the conversation's version.
   void send(proto::Message m);

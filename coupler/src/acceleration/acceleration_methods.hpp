@@ -37,6 +37,8 @@ class IqnIls : public Acceleration {
   // Times the secant model was discarded because an iterate's residual grew
   // past kRestartGrowth times the step's first residual (see iqn_ils.cpp).
   long restarts() const override { return restarts_; }
+  // The columns of the kept steps and the restart count.
+  void archive(StateArchive& a) override;
 
   static constexpr double kRestartGrowth = 10.0;
 

@@ -86,4 +86,34 @@ void IqnIls::end_step() {
   have_previous_ = false;
 }
 
+void IqnIls::archive(StateArchive& a) {
+  // Between steps this step's columns are empty and the best iterate is
+  // unset: the kept steps' columns are the whole history.
+  auto s = a.scope("iqn_ils");
+  a.field("restarts", restarts_);
+  long steps = static_cast<long>(history_.size());
+  a.field("kept_steps", steps);
+  if (!a.saving()) history_.assign(static_cast<std::size_t>(steps), {});
+  for (long k = 0; k < steps; ++k) {
+    auto step = a.scope(std::to_string(k));
+    std::deque<Column>& columns = history_[static_cast<std::size_t>(k)];
+    long n = static_cast<long>(columns.size());
+    a.field("columns", n);
+    for (long j = 0; j < n; ++j) {
+      auto column = a.scope(std::to_string(j));
+      std::vector<double> dr, dx;
+      if (a.saving()) {
+        const Column& c = columns[static_cast<std::size_t>(j)];
+        dr.assign(c.dr.data(), c.dr.data() + c.dr.size());
+        dx.assign(c.dx_tilde.data(), c.dx_tilde.data() + c.dx_tilde.size());
+      }
+      a.field("dr", dr);
+      a.field("dx_tilde", dx);
+      if (!a.saving())
+        columns.emplace_back(Eigen::Map<Eigen::VectorXd>(dr.data(), static_cast<Eigen::Index>(dr.size())),
+                             Eigen::Map<Eigen::VectorXd>(dx.data(), static_cast<Eigen::Index>(dx.size())));
+    }
+  }
+}
+
 }  // namespace cosim

@@ -80,6 +80,32 @@ void AleFlowSolver::restore(const Checkpoint& c) {
   operator_current_ = false;
 }
 
+void AleFlowSolver::archive_state(StateArchive& a) {
+  auto s = a.scope("flow");
+  grid::archive_grid(a, "grid", grid_), grid::archive_grid(a, "next", next_);
+  a.field("moved", moved_);
+  {
+    auto m = a.scope("mesh");
+    a.field("ni", mesh_.ni), a.field("nj", mesh_.nj);
+    a.field("volume", mesh_.volume), a.field("xc", mesh_.xc), a.field("yc", mesh_.yc), a.field("wedge", mesh_.wedge);
+    a.field("sx", mesh_.sx), a.field("sy", mesh_.sy), a.field("fx", mesh_.fx), a.field("fy", mesh_.fy);
+    a.field("area", mesh_.area), a.field("minus", mesh_.minus), a.field("plus", mesh_.plus);
+    a.field("plus_weight", mesh_.plus_weight), a.field("normal_coeff", mesh_.normal_coeff);
+  }
+  for (int k = 0; k < 4; ++k) {
+    auto side = a.scope("bc" + std::to_string(k));
+    a.field("u", bc_.sides[k].u), a.field("v", bc_.sides[k].v), a.field("through", bc_.sides[k].through);
+  }
+  a.field("u", u_), a.field("v", v_), a.field("p", p_), a.field("flux", flux_), a.field("grid_flux", grid_flux_);
+  a.field("q", q_), a.field("gpx", gpx_), a.field("gpy", gpy_);
+  a.field("t_s", t_), a.field("step", step_);
+  PorousBaffle::State porous = baffle_.state();
+  a.field("porous_velocity", porous.velocity), a.field("porous_flow", porous.flow);
+  if (a.saving()) return;
+  if (baffle_.active()) baffle_.restore(porous);
+  operator_current_ = false;  // as after a checkpoint: the pressure operator is rebuilt
+}
+
 void AleFlowSolver::project(double dt_over_rho, std::vector<double>& q, StepReport& report) {
   // The baffle's links depend on dt and on the last through-flow: a new operator every step.
   const bool porous = baffle_.active() && dt_over_rho > 0;

@@ -35,6 +35,14 @@ void FieldWriter::write(const AleFlowSolver& s, double t) {
   write_xdmf(g.ni, g.nj);
 }
 
+void FieldWriter::archive(StateArchive& a, int ni, int nj) {
+  a.field("snapshot_times_s", times_);
+  if (a.saving()) return;
+  for (int k = count(); recorder_.exists(group_name(k)); ++k) recorder_.remove(group_name(k));
+  recorder_.flush();
+  write_xdmf(ni, nj);
+}
+
 void FieldWriter::write_xdmf(int ni, int nj) const {
   std::ofstream x(xdmf_path_);
   const std::string dims = std::to_string(ni + 1) + " " + std::to_string(nj + 1);

@@ -9,6 +9,7 @@
 #include "cosim/grid/c_grid.hpp"
 #include "cosim/grid/quality.hpp"
 #include "cosim/log.hpp"
+#include "cosim/restart.hpp"
 
 #include <algorithm>
 #include <array>
@@ -144,6 +145,31 @@ class AleFluidAdapter : public FluidAdapter {
     t_ = c.t, drag_ = c.drag, pdrag_ = c.pdrag, last_dt_ = c.last_dt, step_ = c.step;
     next_snapshot_ = c.next_snapshot;
     snapshot_pending_ = false;
+  }
+
+  // Restart: the grid (its update history), the flow, the interface and load
+  // state between windows, the snapshot schedule and the counters. A pending
+  // snapshot is written first, so that the records at the checkpoint hold it.
+  bool can_save_state() const override { return true; }
+  void archive_state(StateArchive& a) override {
+    if (a.saving()) write_pending_snapshot();
+    auto s = a.scope("ale_fluid");
+    if (s_.polar_grid)
+      grid::archive_grid(a, "polar", polar_);
+    else
+      grid_.archive(a);
+    solver_->archive_state(a);
+    archive_interface_state(a, "state", state_);
+    a.field("surface_upper_pa", surface_.upper), a.field("surface_lower_pa", surface_.lower);
+    a.field("loads_dp_pa", loads_.dp), a.field("loads_upper_pa", loads_.upper), a.field("loads_lower_pa", loads_.lower);
+    a.field("pressure_iterations", report_.pressure_iterations), a.field("pressure_residual", report_.pressure_residual);
+    a.field("max_divergence", report_.max_divergence), a.field("momentum_sweeps", report_.momentum_sweeps);
+    a.field("t_s", t_), a.field("drag_n", drag_), a.field("pressure_drag_n", pdrag_), a.field("last_dt_s", last_dt_);
+    a.field("pressure_power_w", wall_power_[0]), a.field("viscous_power_w", wall_power_[1]);
+    a.field("step", step_), a.field("next_snapshot", next_snapshot_);
+    a.field("grid_updates", grid_updates_), a.field("unconverged_updates", unconverged_updates_);
+    fields_->archive(a, grid().ni, grid().nj);
+    if (!a.saving()) snapshot_pending_ = false;
   }
 
   void record(long, double) override {

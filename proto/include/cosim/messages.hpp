@@ -47,6 +47,7 @@ enum class ErrorCode {
   Interrupted,      // this side was stopped by a signal
   SolverFailure,    // the solver behind this side failed
   SchemeMismatch,   // the two sides were configured for different coupling schemes
+  RestartMismatch,  // the two sides restart from different checkpoints (or one starts anew)
 };
 const char* to_string(ErrorCode c);
 bool parse_error_code(const std::string& text, ErrorCode& out);
@@ -70,6 +71,9 @@ struct Message {
   std::string scheme;
   std::optional<long> iteration;
   std::string decision;
+  // HELLO of a restarted run: the step of the checkpoint it continues from
+  // (absent: a new run). Older receivers ignore it.
+  std::optional<long> restart_step;
 
   const std::vector<double>* find_array(const std::string& name) const;
   const std::vector<double>& array(const std::string& name) const;  // throws if absent

@@ -231,6 +231,11 @@ void CvodeIntegrator::reinit(double t0, const std::vector<double>& y0) {
   t_ = t0;
 }
 
+void CvodeIntegrator::continue_counts(const CvodeStats& before) {
+  before_reinit_ = before;
+  impl_->jac_rhs_evals = before.jac_rhs_evals;
+}
+
 const double* CvodeIntegrator::state() const { return N_VGetArrayPointer(impl_->y); }
 
 std::vector<double> CvodeIntegrator::state_vector() const {

@@ -150,6 +150,7 @@ class MsdAdapter : public StructureAdapter {
   void save_checkpoint() override {
     checkpoint_ = {t_, step_, integrator_->state_vector(), model_.bulge_angle_memory()};
     integrator_->reinit(t_, checkpoint_.y);
+    windows_restart_cvode_ = true;
   }
   void restore_checkpoint() override {
     t_ = checkpoint_.t;
@@ -158,6 +159,45 @@ class MsdAdapter : public StructureAdapter {
     model_.restore_bulge_angle_memory(checkpoint_.psi);
     diagnose();
     model_.restore_bulge_angle_memory(checkpoint_.psi);  // diagnose() evaluated the model
+  }
+
+  // Restart. The state between windows is CVODE's y at t, the bulge-angle
+  // memory before and after the last diagnose() (which starts its Newton
+  // solve from it), the held pressure, and the run's counts and peak. It is
+  // complete only where each window starts CVODE afresh from y (implicit
+  // coupling: save_checkpoint() reinitialises it at each window's start,
+  // after the checkpoint, as it does after a load); with explicit coupling
+  // CVODE's history (order, step, Nordsieck array) would be lost, and that
+  // checkpoint is refused rather than continued differently.
+  bool can_save_state() const override { return true; }
+  void archive_state(StateArchive& a) override {
+    if (a.saving() && !windows_restart_cvode_)
+      throw std::runtime_error(
+          "structure: a restart checkpoint needs coupling.scheme \"implicit\": with explicit coupling CVODE's "
+          "history cannot be saved, and a restarted run would not be the uninterrupted one");
+    auto s = a.scope("msd");
+    std::vector<double> y = a.saving() ? integrator_->state_vector() : std::vector<double>();
+    std::vector<double> psi = model_.bulge_angle_memory(), dp = model_.pressure();
+    CvodeStats c = a.saving() ? integrator_->stats() : CvodeStats();
+    a.field("t_s", t_);
+    a.field("step", step_);
+    a.field("y", y);
+    a.field("psi_rad", psi);
+    a.field("psi_before_diagnose_rad", psi_before_diagnose_);
+    a.field("dp_pa", dp);
+    a.field("peak_force_n", peak_force_);
+    a.field("peak_time_s", peak_time_);
+    a.field("cvode_steps", c.steps), a.field("cvode_rhs_evals", c.rhs_evals), a.field("cvode_jac_evals", c.jac_evals);
+    a.field("cvode_newton_iters", c.newton_iters), a.field("cvode_newton_fails", c.newton_fails);
+    a.field("cvode_error_test_fails", c.error_test_fails), a.field("cvode_jac_rhs_evals", c.jac_rhs_evals);
+    if (a.saving()) return;
+    integrator_->reinit(t_, y);
+    integrator_->continue_counts(c);
+    windows_restart_cvode_ = true;
+    if (!dp.empty()) model_.set_pressure(dp);
+    model_.restore_bulge_angle_memory(psi_before_diagnose_);
+    diagnose();  // d_ as the uninterrupted run had it
+    model_.restore_bulge_angle_memory(psi);
   }
 
   void finish() override {
@@ -176,6 +216,7 @@ class MsdAdapter : public StructureAdapter {
  private:
   void diagnose() {
     const auto y = integrator_->state_vector();
+    psi_before_diagnose_ = model_.bulge_angle_memory();
     d_ = model_.diagnose(y.data());
     for (double v : d_.psi)
       if (!std::isfinite(v)) throw std::runtime_error("structure: non-finite bulge angle at step " + std::to_string(step_));
@@ -212,6 +253,10 @@ class MsdAdapter : public StructureAdapter {
   double t_;
   long step_ = 0;
   double peak_force_ = 0.0, peak_time_ = 0.0;  // of the load cell, over the run so far
+  std::vector<double> psi_before_diagnose_;     // the bulge-angle memory the last diagnose() started from
+  // Each window starts CVODE afresh (implicit coupling's save_checkpoint()):
+  // y at a window start is the whole integrator state, and a checkpoint exact.
+  bool windows_restart_cvode_ = false;
   Recorder* recorder_ = nullptr;
   Ids id_{};
 };

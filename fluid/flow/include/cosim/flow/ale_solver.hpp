@@ -20,6 +20,7 @@
 #include "cosim/flow/momentum.hpp"
 #include "cosim/flow/porous_wall.hpp"
 #include "cosim/flow/pressure_solver.hpp"
+#include "cosim/state_archive.hpp"
 
 #include <functional>
 #include <vector>
@@ -93,6 +94,9 @@ class AleFlowSolver {
   };
   Checkpoint checkpoint();
   void restore(const Checkpoint& c);
+  // Restart (docs/restart.md): the same state to a checkpoint file and back
+  // (saved or loaded); a time level added to Checkpoint is added here too.
+  void archive_state(StateArchive& a);
   // Largest stable step for the given CFL number (convection + diffusion) [s],
   // from the last step's relative fluxes plus, on every face, `extra_speed`
   // (e.g. the body's speed before the flow has felt it) [m/s].

@@ -22,6 +22,10 @@ class FieldWriter {
   explicit FieldWriter(Recorder& recorder);
   void write(const AleFlowSolver& solver, double t);
   int count() const { return static_cast<int>(times_.size()); }
+  // Restart: the snapshots' times (saved or loaded); on a load the snapshots
+  // written after the checkpoint are removed and the index (of a grid of
+  // ni x nj cells) rewritten.
+  void archive(StateArchive& a, int ni, int nj);
 
  private:
   void write_xdmf(int ni, int nj) const;

@@ -47,6 +47,9 @@ class CGrid {
   FarField far_field() const { return far_; }
   // The resampled midline (thin shell) or surface (solid) of the current grid.
   const Meridian& surface_nodes() const { return resampled_; }
+  // Restart: everything an update leaves to the next (saved or loaded); the
+  // settings and the layout are generate()'s, which a restart runs again.
+  void archive(StateArchive& a);
 
  private:
   void set_wall(const Meridian& resampled);

@@ -30,6 +30,7 @@ class BandLU {
   double& at(int r, int c) { return a_[static_cast<std::size_t>(r) * w_ + (c - r + kl_)]; }
   bool factor();  // false when singular
   void solve(double* b) const;
+  void archive(StateArchive& a);  // restart (saved or loaded)
 
  private:
   int n_ = 0, kl_ = 0, ku_ = 0, w_ = 0;
@@ -48,6 +49,7 @@ struct CoarseLines {
   std::vector<double> weight;  // weight of line `left`; 1 - weight for left + 1
   void set(std::vector<int> lines);
   int cells() const { return static_cast<int>(fine.size()) - 1; }
+  void archive(StateArchive& a);
 
   // Columns 0..ni (both axis columns are lines) equidistributing `weight`
   // (per fine interval i .. i + 1) about `spacing` to a coarse interval: a
@@ -79,6 +81,8 @@ class CoarseCorrection {
   // g and to the controls p, q.
   void add_to(StructuredGrid& g, std::vector<double>& p, std::vector<double>& q, double scale = 1.0);
   bool ready() const { return ready_; }
+  // Restart: the built operator and its factors (saved or loaded).
+  void archive(StateArchive& a);
 
  private:
   // Unknown (i, j, comp) of the fine problem: j = 1 stands for the controls (p, q).

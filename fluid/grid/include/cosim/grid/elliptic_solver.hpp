@@ -77,6 +77,8 @@ class EllipticSolver {
   // Coarse operators built so far (each a Jacobian, a Galerkin product and a
   // factorisation).
   int coarse_builds() const { return coarse_builds_; }
+  // Restart: what one solve leaves to the next (saved or loaded).
+  void archive(StateArchive& a);
 
  private:
   void make_background(const StructuredGrid& g, const SolverOptions& o);

@@ -5,7 +5,10 @@
 // /grid/x in grid.h5. x is the radial coordinate r (axisymmetric) [m], y axial [m].
 #pragma once
 
+#include "cosim/state_archive.hpp"
+
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace cosim::grid {
@@ -27,5 +30,11 @@ struct StructuredGrid {
   double X(int i, int j) const { return x[at(i, j)]; }
   double Y(int i, int j) const { return y[at(i, j)]; }
 };
+
+// Restart: a grid as entries NAME/ni, NAME/nj, NAME/x, NAME/y (saved or loaded).
+inline void archive_grid(StateArchive& a, const std::string& name, StructuredGrid& g) {
+  auto s = a.scope(name);
+  a.field("ni", g.ni), a.field("nj", g.nj), a.field("x", g.x), a.field("y", g.y);
+}
 
 }  // namespace cosim::grid

@@ -63,6 +63,9 @@ class CvodeIntegrator {
   void advance_to(double t_end, long step);
   // Restarts from (t0, y0), e.g. after an external change of the state.
   void reinit(double t0, const std::vector<double>& y0);
+  // Restart: right after reinit(), the counts go on from `before` (the stats()
+  // of the run this one continues).
+  void continue_counts(const CvodeStats& before);
 
   double time() const { return t_; }
   const double* state() const;
