@@ -87,17 +87,24 @@ class RestartC9(unittest.TestCase):
     SETS = ["--set", "run.t_end_s=0.3", "--set", "run.checkpoint_every_s=0.15"]
 
     def run_killed(self, out, victim):
-        proc = subprocess.Popen([harness.COSIM, "run", C9_CASE, "--out", out, *self.SETS], stdout=subprocess.PIPE,
+        proc = subprocess.Popen([harness.COSIM, "run", C9_CASE, "--out", out, *self.SETS], stdout=subprocess.DEVNULL,
                                 stderr=subprocess.PIPE, text=True)
         self.addCleanup(lambda: proc.poll() is None and proc.kill())
         pids = harness.wait_for_processes(out, timeout=60)
-        killed_at = None
-        for line in proc.stdout:  # progress lines, at most one a second: "step N  t = T / 0.3 s ..."
-            m = re.search(r"t = ([0-9.e+-]+) /", line)
-            if m and float(m.group(1)) >= 0.2 and checkpoint_steps(out):
-                killed_at = float(m.group(1))
+        # The fluid rewrites fluid.xdmf at every field snapshot (every 0.025 s of the case): its last time says
+        # where the run is to within a snapshot.
+        killed_at, deadline = None, time.time() + 300
+        while proc.poll() is None and time.time() < deadline:
+            try:
+                with open(os.path.join(out, "fluid.xdmf")) as f:
+                    times = [float(t) for t in re.findall(r'<Time Value="([^"]+)"', f.read())]
+            except (OSError, ValueError):
+                times = []
+            if times and max(times) >= 0.2 - 1e-9 and checkpoint_steps(out):
+                killed_at = max(times)
                 os.kill(pids[victim]["pid"], signal.SIGKILL)
                 break
+            time.sleep(0.005)
         proc.communicate(timeout=120)
         self.assertIsNotNone(killed_at, "the run ended before it reached t = 0.2 s and could be killed")
         self.assertLess(killed_at, 0.3)
@@ -119,6 +126,10 @@ class RestartC9(unittest.TestCase):
             manifest = json.load(f)
         self.assertGreaterEqual(manifest["t"], 0.15)
         self.assertLess(manifest["t"], 0.16)
+        # The fluid outlived the structure and flushed rows after the checkpoint: the restart cuts them.
+        with h5py.File(os.path.join(broken, "fluid.h5"), "r") as f:
+            self.assertGreater(f["/step"][-1], manifest["step"])
+            self.assertIn("/fields/0007", f)  # t = 0.175 s, after the checkpoint
 
         start = time.time()
         again = cosim("restart", broken, timeout=600)
