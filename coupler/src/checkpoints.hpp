@@ -39,6 +39,17 @@ class Checkpoints {
   long next_ = 1;  // the next checkpoint is at t_start + next_ * every
 };
 
+// The solver's and the scheme's parts of a checkpoint (saved or loaded).
+template <class Solver, class Scheme>
+void archive_solver_and_scheme(StateArchive& a, Solver& solver, Scheme& scheme) {
+  {
+    auto s = a.scope("solver");
+    solver.archive_state(a);
+  }
+  auto s = a.scope("scheme");
+  scheme.archive(a);
+}
+
 // The rows of each series of the records at the checkpoint (entry recorder/rows).
 Recorder::RowCounts checkpoint_rows(StateArchive& a);
 

@@ -69,31 +69,18 @@ SchemeSummary run_fluid_side(const SchemeContext& c, FluidAdapter& solver) {
   scheme->create_records(c.recorder);
   solver_clock.start();
   solver.start(c.recorder, initial);
-  if (resume) {
-    auto s = resume->scope("solver");
-    solver.archive_state(*resume);
-  } else {
+  if (resume)
+    archive_solver_and_scheme(*resume, solver, *scheme);
+  else
     dp = solver.loads().dp;  // at the start of the window
-  }
   solver_clock.stop();
-  if (resume) {
-    auto s = resume->scope("scheme");
-    scheme->archive(*resume);
-  }
   check_finite(dp, "fluid dp", w.step, n);
 
   for (;;) {
     const bool last = reached_end(w.t, c.run.t_end);
     if (checkpoints.due(w, last))
       checkpoints.write(w, last, [&](StateArchive& a) {
-        {
-          auto s = a.scope("solver");
-          solver.archive_state(a);
-        }
-        {
-          auto s = a.scope("scheme");
-          scheme->archive(a);
-        }
+        archive_solver_and_scheme(a, solver, *scheme);
         archive_engine(a);
       });
     // Open the window.

@@ -80,14 +80,7 @@ SchemeSummary run_structure_side(const SchemeContext& c, StructureAdapter& solve
   };
   StateArchive* resume = c.restart ? c.restart->resume : nullptr;
   if (resume) {
-    {
-      auto s = resume->scope("solver");
-      solver.archive_state(*resume);
-    }
-    {
-      auto s = resume->scope("scheme");
-      scheme->archive(*resume);
-    }
+    archive_solver_and_scheme(*resume, solver, *scheme);
     archive_engine(*resume);
     checkpoints.resume(*resume);
   }
@@ -118,14 +111,7 @@ SchemeSummary run_structure_side(const SchemeContext& c, StructureAdapter& solve
     if (!same_time(m.t, w.t)) link.fail(ErrorCode::TimeMismatch, describe(m) + " has t = " + std::to_string(m.t));
     if (!w.open && checkpoints.due(w, m.type == MessageType::Bye))
       checkpoints.write(w, m.type == MessageType::Bye, [&](StateArchive& a) {
-        {
-          auto s = a.scope("solver");
-          solver.archive_state(a);
-        }
-        {
-          auto s = a.scope("scheme");
-          scheme->archive(a);
-        }
+        archive_solver_and_scheme(a, solver, *scheme);
         archive_engine(a);
       });
     if (m.type == MessageType::Bye) {

@@ -81,6 +81,30 @@ TEST(Participant, SizeMismatchIsRefused) {
   EXPECT_EQ(structure_side.get(), ErrorCode::SizeMismatch);
 }
 
+// A restarted run: both sides must continue from the checkpoint of the same
+// step; a new run against a restarted one, or two steps, are refused.
+TEST(Participant, RestartStepMismatchIsRefused) {
+  for (auto [structure_step, fluid_step] : {std::pair<long, long>{40, 75}, {-1, 75}, {75, -1}}) {
+    std::string ep = endpoint();
+    Participant fluid(options(Role::Fluid, ep));
+    auto structure_side = std::async(std::launch::async, [&, structure_step = structure_step] {
+      Participant s(options(Role::Structure, ep));
+      return code_of([&] { s.handshake(3, "explicit", structure_step); });
+    });
+    EXPECT_EQ(code_of([&, fluid_step = fluid_step] { fluid.handshake(0, "explicit", fluid_step); }),
+              ErrorCode::RestartMismatch);
+    EXPECT_EQ(structure_side.get(), ErrorCode::RestartMismatch);
+  }
+  std::string ep = endpoint();
+  Participant fluid(options(Role::Fluid, ep));
+  auto structure_side = std::async(std::launch::async, [&] {
+    Participant s(options(Role::Structure, ep));
+    return s.handshake(3, "implicit", 75);
+  });
+  EXPECT_EQ(fluid.handshake(0, "implicit", 75), 3);
+  EXPECT_EQ(structure_side.get(), 3);
+}
+
 TEST(Participant, SilentPeerTimesOut) {
   std::string ep = endpoint();
   Participant fluid(options(Role::Fluid, ep));

@@ -1,6 +1,7 @@
 // The main() of every participant executable, solver or stub.
 //
 //   EXE --case CASE.json --endpoint ENDPOINT --out RUN_DIR   (run, as cosim starts it)
+//       [--restart CHECKPOINT_DIR]                           (continue from a checkpoint, docs/restart.md)
 //   EXE --case CASE.json --validate                          (check the case file only)
 //
 // It reads the case file, validates the "run", "coupling" and "air" sections and
