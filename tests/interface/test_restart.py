@@ -1,9 +1,10 @@
 """Restart from a checkpoint (docs/restart.md): `cosim restart RUN_DIR`.
 
 The coupled C-9 drop (fluid and structure, implicit IQN-ILS coupling) run to
-0.3 s with a checkpoint at 0.15 s, one participant killed with SIGKILL at about
-0.2 s, restarted: every dataset and attribute of both HDF5 files is bit for bit
-the uninterrupted run's. On the stub oscillator: a torn checkpoint is skipped
+0.3 s with a checkpoint at 0.15 s, the structure (and in a second run the
+fluid) killed with SIGKILL at t = 0.2 s, restarted: every dataset and
+attribute of both HDF5 files is bit for bit the uninterrupted run's, and
+scripts/summarize reads the restarted run as one. On the stub oscillator: a torn checkpoint is skipped
 for the complete one before it, a finished run is extended with --t-end, and
 a checkpoint of another case, protocol version or build, and --set of any key
 but run.t_end_s, are refused naming what differs.
@@ -14,6 +15,7 @@ import re
 import shutil
 import signal
 import subprocess
+import tempfile
 import time
 import unittest
 
@@ -111,35 +113,58 @@ class RestartC9(unittest.TestCase):
         self.assertEqual(proc.returncode, 1)
         return killed_at
 
-    def test_killed_and_restarted_run_is_bit_identical(self):
-        d = harness.workdir(self)
-        whole, broken = os.path.join(d, "whole"), os.path.join(d, "broken")
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = tempfile.mkdtemp(prefix="cosim-test-")
+        cls.whole = os.path.join(cls.dir, "whole")
         start = time.time()
-        done = cosim("run", C9_CASE, "--out", whole, *self.SETS, timeout=600)
-        self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
-        whole_wall = time.time() - start
+        done = cosim("run", C9_CASE, "--out", cls.whole, *cls.SETS, timeout=600)
+        assert done.returncode == 0, done.stdout + done.stderr
+        cls.whole_wall = time.time() - start
 
-        killed_at = self.run_killed(broken, "structure")
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.dir, True)
+
+    def kill_and_restart(self, victim):
+        broken = os.path.join(harness.workdir(self), "broken")
+        killed_at = self.run_killed(broken, victim)
         kept = checkpoint_steps(broken)
         self.assertEqual(len(kept), 1, "one complete checkpoint, at 0.15 s")
         with open(os.path.join(broken, "checkpoints", "step-%08d" % kept[0], "manifest.json")) as f:
             manifest = json.load(f)
         self.assertGreaterEqual(manifest["t"], 0.15)
         self.assertLess(manifest["t"], 0.16)
-        # The fluid outlived the structure and flushed rows after the checkpoint: the restart cuts them.
-        with h5py.File(os.path.join(broken, "fluid.h5"), "r") as f:
+        # The survivor flushed rows after the checkpoint: the restart cuts them.
+        survivor = "fluid" if victim == "structure" else "structure"
+        with h5py.File(os.path.join(broken, survivor + ".h5"), "r") as f:
             self.assertGreater(f["/step"][-1], manifest["step"])
-            self.assertIn("/fields/0007", f)  # t = 0.175 s, after the checkpoint
+        if victim == "structure":
+            with h5py.File(os.path.join(broken, "fluid.h5"), "r") as f:
+                self.assertIn("/fields/0007", f)  # t = 0.175 s, after the checkpoint
 
         start = time.time()
         again = cosim("restart", broken, timeout=600)
         restart_wall = time.time() - start
         self.assertEqual(again.returncode, 0, again.stdout + again.stderr)
         self.assertIn("continuing from", again.stdout)
-        compared = assert_same_records(self, whole, broken)
-        print("\nC-9 to 0.3 s: %.1f s whole; killed at t = %.3f s; restart from t = %.4f s (step %d): %.1f s; "
-              "%d datasets and attributes bit-identical" % (whole_wall, killed_at, manifest["t"], manifest["step"],
-                                                            restart_wall, compared))
+        compared = assert_same_records(self, self.whole, broken)
+        print("\nC-9 to 0.3 s: %.1f s whole; %s killed at t = %.3f s; restart from t = %.4f s (step %d): %.1f s; "
+              "%d datasets and attributes bit-identical" % (self.whole_wall, victim, killed_at, manifest["t"],
+                                                            manifest["step"], restart_wall, compared))
+        return broken
+
+    def test_structure_killed_and_restarted_is_bit_identical(self):
+        broken = self.kill_and_restart("structure")
+        # One run to the tools that read it.
+        summary = subprocess.run([os.path.join(harness.ROOT, "scripts", "summarize"), broken, "--json",
+                                  os.path.join(broken, "summary.json")], capture_output=True, text=True, timeout=120)
+        self.assertEqual(summary.returncode, 0, summary.stdout + summary.stderr)
+        with open(os.path.join(broken, "summary.json")) as f:
+            self.assertEqual(json.load(f)["fluid_steps"], 150)
+
+    def test_fluid_killed_and_restarted_is_bit_identical(self):
+        self.kill_and_restart("fluid")
 
 
 class RestartStubs(unittest.TestCase):
