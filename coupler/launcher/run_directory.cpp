@@ -47,6 +47,10 @@ void create_run_dir(const std::string& dir, bool overwrite) {
     fs::remove(p / stale, ec);
     if (ec) throw std::runtime_error("cannot remove " + (p / stale).string() + ": " + ec.message());
   }
+  // The old run's restart checkpoints would continue the old run, not this one
+  // (remove_all removes links inside, it does not follow them).
+  fs::remove_all(p / "checkpoints", ec);
+  if (ec) throw std::runtime_error("cannot remove " + (p / "checkpoints").string() + ": " + ec.message());
 }
 
 std::string make_scratch_dir() {

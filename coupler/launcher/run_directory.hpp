@@ -9,8 +9,8 @@ namespace cosim::launcher {
 std::string default_run_dir(const std::string& case_file);
 // Creates `dir` (and parents). Refuses an existing directory that is not empty
 // and holds no run (no case.json), and one that holds a run unless
-// `overwrite`; then removes the files of a run it holds (symbolic links
-// among them are removed, not followed).
+// `overwrite`; then removes the files of a run it holds, its restart
+// checkpoints included (symbolic links among them are removed, not followed).
 void create_run_dir(const std::string& dir, bool overwrite);
 // A private temporary directory for the run's ipc sockets.
 std::string make_scratch_dir();

@@ -283,6 +283,19 @@ class RestartStubs(unittest.TestCase):
         self.assertEqual(p.returncode, 2)
         self.assertIn("cannot continue this run: case:", p.stderr)
 
+    def test_bad_interval_and_a_solver_that_cannot_save_are_errors(self):
+        path = harness.write_case(harness.workdir(self), stub_case(every=-1.0))
+        bad = cosim("validate", path)
+        self.assertEqual(bad.returncode, 2)
+        self.assertIn("run.checkpoint_every_s", bad.stderr)
+        case = stub_case()
+        case["structure"] = {"executable": "prescribed-shape", "law": "inflating_cap", "length_m": 2.0, "nodes": 5,
+                             "half_angle_start_deg": 10, "half_angle_end_deg": 80, "ramp_start_s": 0,
+                             "ramp_end_s": 0.2}
+        run = harness.run_case(self, case, timeout=60)
+        self.assertEqual(run.returncode, 1)
+        self.assertIn("this structure solver cannot save its state", run.stderr)
+
     def test_killed_stub_run_restarted_is_bit_identical(self):
         case = stub_case(t_end=3.0, every=0.5, dt=0.001)
         whole = self.finished_run(case)
