@@ -4,7 +4,8 @@ The coupled C-9 drop (fluid and structure, implicit IQN-ILS coupling) run to
 0.3 s with a checkpoint at 0.15 s, the structure (and in a second run the
 fluid) killed with SIGKILL at t = 0.2 s, restarted: every dataset and
 attribute of both HDF5 files is bit for bit the uninterrupted run's, and
-scripts/summarize reads the restarted run as one. On the stub oscillator: a torn checkpoint is skipped
+scripts/summarize reads the restarted run as one; so is the explicitly coupled
+C-9 free fall, killed and restarted. On the stub oscillator: a torn checkpoint is skipped
 for the complete one before it, a finished run is extended with --t-end, and
 a checkpoint of another case, protocol version or build, and --set of any key
 but run.t_end_s, are refused naming what differs.
@@ -165,6 +166,32 @@ class RestartC9(unittest.TestCase):
 
     def test_fluid_killed_and_restarted_is_bit_identical(self):
         self.kill_and_restart("fluid")
+
+
+class RestartExplicitStructure(unittest.TestCase):
+    """The C-9 structure in free fall, explicit coupling: CVODE restarts at each checkpoint, in both runs."""
+
+    def test_killed_free_fall_restarted_is_bit_identical(self):
+        case = os.path.join(harness.ROOT, "configs", "c9_free_fall.json")
+        sets = ["--set", "run.t_end_s=0.2", "--set", "run.checkpoint_every_s=0.05"]
+        d = harness.workdir(self)
+        whole, broken = os.path.join(d, "whole"), os.path.join(d, "broken")
+        done = cosim("run", case, "--out", whole, *sets)
+        self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+        proc = subprocess.Popen([harness.COSIM, "run", case, "--out", broken, *sets], stdout=subprocess.DEVNULL,
+                                stderr=subprocess.DEVNULL)
+        self.addCleanup(lambda: proc.poll() is None and proc.kill())
+        pids = harness.wait_for_processes(broken)
+        deadline = time.time() + 60
+        while len(checkpoint_steps(broken)) < 2 and proc.poll() is None and time.time() < deadline:
+            time.sleep(0.002)
+        os.kill(pids["structure"]["pid"], signal.SIGKILL)
+        proc.wait(timeout=30)
+        if proc.returncode == 0:
+            self.skipTest("the run finished before it could be killed")
+        again = cosim("restart", broken)
+        self.assertEqual(again.returncode, 0, again.stdout + again.stderr)
+        assert_same_records(self, whole, broken)
 
 
 class RestartStubs(unittest.TestCase):

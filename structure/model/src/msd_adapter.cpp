@@ -163,18 +163,17 @@ class MsdAdapter : public StructureAdapter {
 
   // Restart. The state between windows is CVODE's y at t, the bulge-angle
   // memory before and after the last diagnose() (which starts its Newton
-  // solve from it), the held pressure, and the run's counts and peak. It is
-  // complete only where each window starts CVODE afresh from y (implicit
-  // coupling: save_checkpoint() reinitialises it at each window's start,
-  // after the checkpoint, as it does after a load); with explicit coupling
-  // CVODE's history (order, step, Nordsieck array) would be lost, and that
-  // checkpoint is refused rather than continued differently.
+  // solve from it), the held pressure, and the run's counts and peak. CVODE's
+  // history (order, step, Nordsieck array) cannot be saved: it must start
+  // afresh from y at the checkpoint's window in the uninterrupted run as in
+  // the restarted one. With implicit coupling every window does
+  // (save_checkpoint()); with explicit coupling the checkpoint itself
+  // restarts CVODE, so a run with checkpoints differs from one without
+  // within CVODE's tolerances, and a restarted run is still bit for bit the
+  // uninterrupted one.
   bool can_save_state() const override { return true; }
   void archive_state(StateArchive& a) override {
-    if (a.saving() && !windows_restart_cvode_)
-      throw std::runtime_error(
-          "structure: a restart checkpoint needs coupling.scheme \"implicit\": with explicit coupling CVODE's "
-          "history cannot be saved, and a restarted run would not be the uninterrupted one");
+    if (a.saving() && !windows_restart_cvode_) integrator_->reinit(t_, integrator_->state_vector());
     auto s = a.scope("msd");
     std::vector<double> y = a.saving() ? integrator_->state_vector() : std::vector<double>();
     std::vector<double> psi = model_.bulge_angle_memory(), dp = model_.pressure();
@@ -193,7 +192,6 @@ class MsdAdapter : public StructureAdapter {
     if (a.saving()) return;
     integrator_->reinit(t_, y);
     integrator_->continue_counts(c);
-    windows_restart_cvode_ = true;
     if (!dp.empty()) model_.set_pressure(dp);
     model_.restore_bulge_angle_memory(psi_before_diagnose_);
     diagnose();  // d_ as the uninterrupted run had it
