@@ -77,6 +77,23 @@ def cosim(*args, timeout=120):
     return subprocess.run([harness.COSIM, *args], capture_output=True, text=True, timeout=timeout)
 
 
+def kill_after_checkpoints(test, run_args, broken, victim, checkpoints):
+    """Runs `cosim run RUN_ARGS --out BROKEN`, kills `victim` once `checkpoints` are complete, restarts."""
+    proc = subprocess.Popen([harness.COSIM, "run", *run_args, "--out", broken], stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+    test.addCleanup(lambda: proc.poll() is None and proc.kill())
+    pids = harness.wait_for_processes(broken)
+    deadline = time.time() + 60
+    while len(checkpoint_steps(broken)) < checkpoints and proc.poll() is None and time.time() < deadline:
+        time.sleep(0.002)
+    os.kill(pids[victim]["pid"], signal.SIGKILL)
+    proc.wait(timeout=30)
+    if proc.returncode == 0:
+        test.skipTest("the run finished before it could be killed")
+    again = cosim("restart", broken)
+    test.assertEqual(again.returncode, 0, again.stdout + again.stderr)
+
+
 def stub_case(t_end=1.0, every=0.25, stiffness=10.0, dt=0.01):
     case = harness.oscillator_case(dt, t_end=t_end, stiffness=stiffness)
     case["run"]["checkpoint_every_s"] = every
@@ -178,19 +195,7 @@ class RestartExplicitStructure(unittest.TestCase):
         whole, broken = os.path.join(d, "whole"), os.path.join(d, "broken")
         done = cosim("run", case, "--out", whole, *sets)
         self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
-        proc = subprocess.Popen([harness.COSIM, "run", case, "--out", broken, *sets], stdout=subprocess.DEVNULL,
-                                stderr=subprocess.DEVNULL)
-        self.addCleanup(lambda: proc.poll() is None and proc.kill())
-        pids = harness.wait_for_processes(broken)
-        deadline = time.time() + 60
-        while len(checkpoint_steps(broken)) < 2 and proc.poll() is None and time.time() < deadline:
-            time.sleep(0.002)
-        os.kill(pids["structure"]["pid"], signal.SIGKILL)
-        proc.wait(timeout=30)
-        if proc.returncode == 0:
-            self.skipTest("the run finished before it could be killed")
-        again = cosim("restart", broken)
-        self.assertEqual(again.returncode, 0, again.stdout + again.stderr)
+        kill_after_checkpoints(self, [case, *sets], broken, "structure", 2)
         assert_same_records(self, whole, broken)
 
 
@@ -329,19 +334,7 @@ class RestartStubs(unittest.TestCase):
         d = harness.workdir(self)
         path = harness.write_case(d, case)
         broken = os.path.join(d, "broken")
-        proc = subprocess.Popen([harness.COSIM, "run", path, "--out", broken], stdout=subprocess.PIPE,
-                                stderr=subprocess.PIPE, text=True)
-        self.addCleanup(lambda: proc.poll() is None and proc.kill())
-        pids = harness.wait_for_processes(broken)
-        deadline = time.time() + 30
-        while not checkpoint_steps(broken) and time.time() < deadline:
-            time.sleep(0.002)
-        os.kill(pids["fluid"]["pid"], signal.SIGKILL)
-        proc.communicate(timeout=30)
-        if proc.returncode == 0:
-            self.skipTest("the run finished before it could be killed")
-        again = cosim("restart", broken)
-        self.assertEqual(again.returncode, 0, again.stdout + again.stderr)
+        kill_after_checkpoints(self, [path], broken, "fluid", 1)
         assert_same_records(self, whole, broken)
 
 
