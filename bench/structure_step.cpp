@@ -1,14 +1,22 @@
-// Benchmark: one coupling step of the half-scale C-9 MSD structure (25 canopy
-// nodes, 15 line nodes, 160 first-order ODEs) at dt = 1e-4 s, with dp changing
-// every step as it does when coupled to a fluid. Issue 3 target: median <= 50 us.
+// Benchmark: the half-scale C-9 MSD structure (25 canopy nodes, 15 line nodes,
+// 160 first-order ODEs) driven as the implicit coupling of the C-9 case drives
+// it, for each integrator: CVODE as the case ran it before (tolerances 1e-8,
+// restarted at every checkpoint) and the fixed-step DIRKs at several substep
+// counts. Issue 14 target: <= 50 us per coupling iteration.
 //
-// The released C-9 (paper's initial shape) is driven by an inflation-like load:
-// dp ramps to 25 Pa over 0.1 s, falls off toward the skirt, and carries a 40 Hz
-// ripple, so every step starts with new loads. Each advance_to() is timed on its
-// own; printed are the median, the 90th percentile and the maximum, with the
-// time of one RHS evaluation measured in the same run as the reference.
-//   build/bin/structure_step_bench [steps = 5000]
+// Each coupling step of dt = 1e-3 s (the C-9's mean step is 1.06e-3 s) is a
+// checkpoint and two coupling iterations (the C-9 takes 2.06 per step): a first
+// trial with the previous step's loads, a restore, and the converged loads, as
+// MsdAdapter does it (the integrator restarted at the checkpoint, the bulge
+// angles' warm start restored, the state diagnosed after each iteration). The
+// loads are those of an inflation: dp ramps to 25 Pa over 0.1 s, falls off
+// toward the skirt and carries a 40 Hz ripple. Printed per integrator: the
+// median and 90th percentile of the time of one coupling iteration, the RHS
+// evaluations and Jacobians per iteration, and the error at the end against a
+// CVODE reference at tolerances 1e-12 on the same (piecewise constant) loads.
+//   build/bin/structure_step_bench [steps = 300]
 #include "cosim/structure/cvode_integrator.hpp"
+#include "cosim/structure/dirk_integrator.hpp"
 #include "cosim/structure/msd_model.hpp"
 #include "cosim/structure/parameters.hpp"
 
@@ -17,6 +25,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 using namespace cosim::structure;
@@ -24,7 +33,7 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-MsdParameters c9() {  // configs/c9_free_fall.json
+MsdParameters c9() {  // configs/c9_half_scale.json, structure section
   MsdParameters p;
   p.gores = 28;
   p.constructed_diameter = 4.2672;
@@ -38,10 +47,13 @@ MsdParameters c9() {  // configs/c9_free_fall.json
   p.radial_stiffness = p.line_stiffness = 1400.0;
   p.meridional_damping_time = p.line_damping_time = 2e-4;
   p.damper_onset_strain = 1e-4;
-  p.normal_damping = 5.0;
+  p.normal_damping = 0.0;
   p.line_diameter = 1.6e-3;
   p.line_drag_coefficient = 1.2;
   p.initial_shape.line_angle = p.initial_shape.cone_angle = 15.0 * M_PI / 180.0;
+  p.integrator.relative_tolerance = 1e-8;
+  p.integrator.position_tolerance = 1e-10;
+  p.integrator.velocity_tolerance = 1e-8;
   return p;
 }
 
@@ -58,53 +70,104 @@ double percentile(std::vector<double> v, double q) {
   return v[static_cast<std::size_t>(q * (v.size() - 1))];
 }
 
+struct Result {
+  std::vector<double> us;  // per coupling iteration
+  IntegratorStats stats;
+  std::vector<double> y;
+  MsdDiagnostics end;
+  int iterations = 0;
+};
+
+// The implicit coupling's pattern; iterations = 1: one advance per step (the reference).
+Result run(const MsdParameters& p, int steps, double dt, int iterations) {
+  MsdModel model(p);
+  auto integ = make_integrator(model, 0.0, model.initial_state());
+  std::vector<double> dp(p.canopy_nodes), previous(p.canopy_nodes, 0.0);
+  Result r;
+  r.us.reserve(steps * iterations);
+  for (int i = 0; i < steps; ++i) {
+    const double t = i * dt;
+    load(t + dt, p.canopy_nodes, dp);
+    const std::vector<double> y0 = integ->state_vector(), psi0 = model.bulge_angle_memory();
+    for (int it = 0; it < iterations; ++it) {
+      auto c0 = Clock::now();
+      integ->reinit(t, y0);
+      model.restore_bulge_angle_memory(psi0);
+      model.set_pressure(it + 1 < iterations ? previous : dp);
+      integ->advance_to(t + dt, i);
+      r.end = model.diagnose(integ->state());
+      r.us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - c0).count());
+    }
+    previous = dp;
+  }
+  r.stats = integ->stats();
+  r.y = integ->state_vector();
+  r.iterations = steps * iterations;
+  return r;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int steps = argc > 1 ? std::max(100, std::atoi(argv[1])) : 5000;
-  const double dt = 1e-4;
-  MsdParameters p = c9();
-  MsdModel model(p);
-  std::vector<double> dp(p.canopy_nodes);
+  const int steps = argc > 1 ? std::max(20, std::atoi(argv[1])) : 300;
+  const double dt = 1e-3;
+  const MsdParameters base = c9();
 
   // Reference: one RHS evaluation at the initial state under load.
-  std::vector<double> y0 = model.initial_state(), f(model.size());
-  load(0.1, p.canopy_nodes, dp);
-  model.set_pressure(dp);
-  const int rhs_reps = 20000;
-  auto r0 = Clock::now();
-  for (int i = 0; i < rhs_reps; ++i) model.rhs(0.0, y0.data(), f.data());
-  const double rhs_us = std::chrono::duration<double, std::micro>(Clock::now() - r0).count() / rhs_reps;
-
-  CvodeIntegrator integ(model, 0.0, y0, cvode_settings(model));
-  std::vector<double> us;
-  us.reserve(steps);
-  for (int i = 0; i < steps; ++i) {
-    const double t = i * dt;
-    load(t, p.canopy_nodes, dp);
-    auto c0 = Clock::now();
+  {
+    MsdModel model(base);
+    std::vector<double> y0 = model.initial_state(), f(model.size()), dp(base.canopy_nodes);
+    load(0.1, base.canopy_nodes, dp);
     model.set_pressure(dp);
-    integ.advance_to(t + dt, i);
-    us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - c0).count());
+    const int reps = 20000;
+    auto r0 = Clock::now();
+    for (int i = 0; i < reps; ++i) model.rhs(0.0, y0.data(), f.data());
+    std::printf("structure_step: C-9 MSD, %d ODEs, dt = %.0e s, %d coupling steps (t = 0 .. %.2f s), "
+                "2 coupling iterations per step; one RHS evaluation %.2f us\n",
+                model.size(), dt, steps, steps * dt,
+                std::chrono::duration<double, std::micro>(Clock::now() - r0).count() / reps);
   }
-  const CvodeStats s = integ.stats();
-  const double median = percentile(us, 0.5);
-  double mean = 0;
-  for (double v : us) mean += v;
-  mean /= us.size();
-  std::vector<double> y = integ.state_vector();
-  const MsdDiagnostics d = model.diagnose(y.data());
-  std::printf("structure_step: C-9 MSD, %d ODEs, dt = %.0e s, %d coupling steps (t = 0 .. %.2f s), band solver\n",
-              model.size(), dt, steps, steps * dt);
-  std::printf("  per coupling step: median %.1f us, p90 %.1f us, max %.1f us, mean %.1f us (target: median <= 50 us)\n",
-              median, percentile(us, 0.9), percentile(us, 1.0), mean);
-  std::printf("  reference: one RHS evaluation %.2f us; median step / RHS = %.1f\n", rhs_us, median / rhs_us);
-  std::printf("  CVODE per coupling step: %.2f steps, %.2f RHS (+%.2f for Jacobians), %.3f Jacobians; "
-              "%ld error-test and %ld Newton failures in all\n",
-              double(s.steps) / steps, double(s.rhs_evals) / steps, double(s.jac_rhs_evals) / steps,
-              double(s.jac_evals) / steps, s.error_test_fails, s.newton_fails);
-  std::printf("  end state: payload v = %.3f m/s, payload force = %.1f N, canopy volume = %.3f m^3\n",
-              d.payload_velocity, d.payload_force, d.canopy_volume);
-  std::printf("  %s\n", median <= 50.0 ? "PASS" : "ABOVE TARGET");
+  MsdParameters ref_p = base;
+  ref_p.integrator.relative_tolerance = 1e-12;
+  ref_p.integrator.position_tolerance = 1e-14;
+  ref_p.integrator.velocity_tolerance = 1e-12;
+  const Result ref = run(ref_p, steps, dt, 1);
+  const double ref_scale = 1.0;  // [m]: positions are O(1 m)
+
+  struct Case {
+    std::string label;
+    IntegratorSettings::Method method;
+    int substeps;
+  };
+  using M = IntegratorSettings::Method;
+  const std::vector<Case> cases = {{"cvode (before)", M::cvode, 0}, {"trbdf2 x 1", M::trbdf2, 1},
+                                   {"trbdf2 x 2", M::trbdf2, 2},    {"trbdf2 x 4", M::trbdf2, 4},
+                                   {"trbdf2 x 8", M::trbdf2, 8},    {"esdirk3 x 1", M::esdirk3, 1},
+                                   {"esdirk3 x 2", M::esdirk3, 2},  {"esdirk3 x 4", M::esdirk3, 4}};
+  std::printf("  %-16s %9s %9s %9s %9s %8s %9s %11s %10s %10s\n", "integrator", "median", "p90", "mean", "RHS/it",
+              "jac/step", "steps/it", "pos. error", "payload v", "force");
+  std::printf("  %-16s %9s %9s %9s %9s %8s %9s %11s %10s %10s\n", "", "[us/it]", "[us/it]", "[us/it]", "", "", "",
+              "[m]", "[m/s]", "[N]");
+  for (const Case& c : cases) {
+    MsdParameters p = base;
+    p.integrator.method = c.method;
+    if (c.substeps > 0) p.integrator.substeps = c.substeps;
+    const Result r = run(p, steps, dt, 2);
+    double mean = 0.0, err = 0.0;
+    for (double v : r.us) mean += v;
+    mean /= r.us.size();
+    MsdModel layout(p);
+    for (int k = 0; k < layout.nodes(); ++k) {
+      const int o = layout.offset(k), dof = layout.planar(k) ? 2 : 1;
+      for (int d = 0; d < dof; ++d) err = std::max(err, std::abs(r.y[o + d] - ref.y[o + d]) / ref_scale);
+    }
+    const IntegratorStats& s = r.stats;
+    std::printf("  %-16s %9.1f %9.1f %9.1f %9.1f %8.2f %9.2f %11.2e %10.4f %10.3f\n", c.label.c_str(),
+                percentile(r.us, 0.5), percentile(r.us, 0.9), mean, double(s.rhs_evals + s.jac_rhs_evals) / r.iterations,
+                double(s.jac_evals) / steps, double(s.steps) / r.iterations, err, r.end.payload_velocity,
+                r.end.payload_force);
+  }
+  std::printf("  reference (CVODE, tolerances 1e-12): payload v = %.4f m/s, force = %.3f N\n", ref.end.payload_velocity,
+              ref.end.payload_force);
   return 0;
 }

@@ -1,5 +1,7 @@
 # structure/model: the mass-spring-damper parachute model (paper eqs (3)-(6)),
-# its CVODE integrator, the `structure` executable and its benchmark.
+# its integrators (CVODE, and ARKODE's fixed-step DIRK), the `structure`
+# executable and its benchmark.
+find_package(SUNDIALS REQUIRED COMPONENTS arkode)
 add_library(cosim_structure_model
   src/parameters.cpp
   src/bulge_angle.cpp
@@ -7,11 +9,13 @@ add_library(cosim_structure_model
   src/meridional_springs.cpp
   src/initial_shape.cpp
   src/msd_model.cpp
-  src/cvode_integrator.cpp)
+  src/band_jacobian.cpp
+  src/cvode_integrator.cpp
+  src/dirk_integrator.cpp)
 target_include_directories(cosim_structure_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cosim_structure_model
   PUBLIC cosim_common
-  PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+  PRIVATE SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunlinsoldense_shared SUNDIALS::sunlinsolband_shared
           SUNDIALS::sunmatrixdense_shared SUNDIALS::sunmatrixband_shared)
 
@@ -26,7 +30,8 @@ if(COSIM_BUILD_TESTS)
     tests/test_tolerance_convergence.cpp
     tests/test_parameters.cpp
     tests/test_added_mass.cpp
-    tests/test_cvode_integrator.cpp)
+    tests/test_cvode_integrator.cpp
+    tests/test_dirk_integrator.cpp)
   target_link_libraries(structure_model_tests PRIVATE cosim_structure_model GTest::gtest_main)
   gtest_discover_tests(structure_model_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -1,6 +1,8 @@
 // RAII wrapper around CVODE (SUNDIALS 6.4); see cvode_integrator.hpp.
 #include "cosim/structure/cvode_integrator.hpp"
 
+#include "band_jacobian.hpp"
+
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
 #include <nvector/nvector_serial.h>
@@ -34,21 +36,20 @@ struct CvodeIntegrator::Impl {
   CvodeSettings settings;
   int n;
   SUNContext ctx = nullptr;
-  N_Vector y = nullptr, atol = nullptr, ewt = nullptr, ftmp = nullptr;
+  N_Vector y = nullptr, atol = nullptr, ewt = nullptr;
   SUNMatrix A = nullptr;
   SUNLinearSolver LS = nullptr;
   void* mem = nullptr;
   std::string last_message;        // from CVODE's error handler
   std::exception_ptr rhs_failure;  // an exception thrown inside the RHS
-  long jac_rhs_evals = 0;
-  std::vector<bool> out_of_band;
+  BandJacobian jacobian;
 
-  Impl(OdeSystem& s, const CvodeSettings& st) : system(s), settings(st), n(s.size()) {}
+  Impl(OdeSystem& s, const CvodeSettings& st) : system(s), settings(st), n(s.size()), jacobian(s) {}
   ~Impl() {
     if (mem) CVodeFree(&mem);
     if (LS) SUNLinSolFree(LS);
     if (A) SUNMatDestroy(A);
-    for (N_Vector v : {y, atol, ewt, ftmp})
+    for (N_Vector v : {y, atol, ewt})
       if (v) N_VDestroy(v);
     if (ctx) SUNContext_Free(&ctx);
   }
@@ -57,18 +58,21 @@ struct CvodeIntegrator::Impl {
     if (flag < 0) throw CvodeError(std::string(call) + " failed: " + flag_name(flag) + " " + last_message, flag_name(flag));
   }
 
-  static int rhs(realtype t, N_Vector yv, N_Vector ydot, void* user) {
-    auto* self = static_cast<Impl*>(user);
+  // The system's RHS; an exception is kept for the error message.
+  int call_rhs(double t, const double* y, double* f) {
     try {
-      self->system.rhs(t, N_VGetArrayPointer(yv), N_VGetArrayPointer(ydot));
+      system.rhs(t, y, f);
     } catch (...) {
-      self->rhs_failure = std::current_exception();
+      rhs_failure = std::current_exception();
       return -1;  // unrecoverable
     }
-    const double* f = N_VGetArrayPointer(ydot);
-    for (int i = 0; i < self->n; ++i)
+    for (int i = 0; i < n; ++i)
       if (!std::isfinite(f[i])) return 1;  // recoverable: CVODE retries with a smaller step
     return 0;
+  }
+
+  static int rhs(realtype t, N_Vector yv, N_Vector ydot, void* user) {
+    return static_cast<Impl*>(user)->call_rhs(t, N_VGetArrayPointer(yv), N_VGetArrayPointer(ydot));
   }
 
   static void error_handler(int code, const char* module, const char* function, char* msg, void* user) {
@@ -79,58 +83,16 @@ struct CvodeIntegrator::Impl {
     self->last_message = o.str();
   }
 
-  // Band Jacobian by differences, CVODE's column grouping (columns spaced by
-  // the full bandwidth share one RHS evaluation), except that columns whose
-  // influence reaches outside the band are perturbed alone: perturbed together
-  // with others they would corrupt entries inside the band.
+  // The band Jacobian by differences (band_jacobian.hpp), CVODE's error weights and step.
   static int band_jacobian(realtype t, N_Vector yv, N_Vector fy, SUNMatrix J, void* user, N_Vector, N_Vector,
                            N_Vector) {
     auto* self = static_cast<Impl*>(user);
-    const int n = self->n, mu = self->system.upper_bandwidth(), ml = self->system.lower_bandwidth();
-    int flag = CVodeGetErrWeights(self->mem, self->ewt);
-    if (flag < 0) return -1;
+    if (CVodeGetErrWeights(self->mem, self->ewt) < 0) return -1;
     realtype h = 0.0;
     CVodeGetCurrentStep(self->mem, &h);
-    double* y = N_VGetArrayPointer(yv);
-    const double* f0 = N_VGetArrayPointer(fy);
-    const double* w = N_VGetArrayPointer(self->ewt);
-    double* f1 = N_VGetArrayPointer(self->ftmp);
-    const double srur = std::sqrt(UNIT_ROUNDOFF);
-    const double fnorm = N_VWrmsNorm(fy, self->ewt);
-    const double min_inc = fnorm != 0.0 ? 1000.0 * std::abs(h) * UNIT_ROUNDOFF * n * fnorm : 1.0;
-    std::vector<double> inc(n), saved(n);
-    SUNMatZero(J);
-    auto increment = [&](int j) { return std::max(srur * std::abs(y[j]), min_inc / w[j]); };
-    auto evaluate_and_store = [&](const std::vector<int>& cols) -> int {
-      for (int j : cols) {
-        saved[j] = y[j];
-        inc[j] = increment(j);
-        y[j] += inc[j];
-      }
-      int r = rhs(t, yv, self->ftmp, user);
-      self->jac_rhs_evals++;
-      for (int j : cols) y[j] = saved[j];
-      if (r != 0) return r;
-      for (int j : cols) {
-        realtype* col = SUNBandMatrix_Column(J, j);
-        const int i1 = std::max(0, j - mu), i2 = std::min(n - 1, j + ml);
-        for (int i = i1; i <= i2; ++i) SM_COLUMN_ELEMENT_B(col, i, j) = (f1[i] - f0[i]) / inc[j];
-      }
-      return 0;
-    };
-    const int width = mu + ml + 1;
-    std::vector<int> cols;
-    for (int g = 0; g < std::min(width, n); ++g) {
-      cols.clear();
-      for (int j = g; j < n; j += width)
-        if (!self->out_of_band[j]) cols.push_back(j);
-      if (!cols.empty())
-        if (int r = evaluate_and_store(cols)) return r;
-    }
-    for (int j = 0; j < n; ++j)
-      if (self->out_of_band[j])
-        if (int r = evaluate_and_store({j})) return r;
-    return 0;
+    return self->jacobian.evaluate([&](const double* y, double* f) { return self->call_rhs(t, y, f); },
+                                   N_VGetArrayPointer(yv), N_VGetArrayPointer(fy), N_VGetArrayPointer(self->ewt), h,
+                                   J);
   }
 
   void create(double t0, const std::vector<double>& y0) {
@@ -138,8 +100,7 @@ struct CvodeIntegrator::Impl {
     y = N_VNew_Serial(n, ctx);
     atol = N_VNew_Serial(n, ctx);
     ewt = N_VNew_Serial(n, ctx);
-    ftmp = N_VNew_Serial(n, ctx);
-    if (!y || !atol || !ewt || !ftmp) throw CvodeError("N_VNew_Serial failed", "CV_MEM_FAIL");
+    if (!y || !atol || !ewt) throw CvodeError("N_VNew_Serial failed", "CV_MEM_FAIL");
     std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(y));
     std::copy(settings.absolute_tolerance.begin(), settings.absolute_tolerance.end(), N_VGetArrayPointer(atol));
     mem = CVodeCreate(CV_BDF, ctx);
@@ -158,9 +119,6 @@ struct CvodeIntegrator::Impl {
       LS = SUNLinSol_Band(y, A, ctx);
       if (!LS) throw CvodeError("SUNLinSol_Band failed", "CV_MEM_FAIL");
       check(CVodeSetLinearSolver(mem, LS, A), "CVodeSetLinearSolver");
-      out_of_band.assign(n, false);
-      for (int j : system.out_of_band_columns())
-        if (j >= 0 && j < n) out_of_band[j] = true;
       check(CVodeSetJacFn(mem, &Impl::band_jacobian), "CVodeSetJacFn");
     } else {
       A = SUNDenseMatrix(n, n, ctx);
@@ -233,17 +191,14 @@ void CvodeIntegrator::reinit(double t0, const std::vector<double>& y0) {
 
 const double* CvodeIntegrator::state() const { return N_VGetArrayPointer(impl_->y); }
 
-std::vector<double> CvodeIntegrator::state_vector() const {
-  const double* y = state();
-  return std::vector<double>(y, y + impl_->n);
-}
+int CvodeIntegrator::size() const { return impl_->n; }
 
 CvodeStats CvodeIntegrator::stats() const {
   CvodeStats s = counters_since_reinit();
   const CvodeStats& b = before_reinit_;
   s.steps += b.steps, s.rhs_evals += b.rhs_evals, s.jac_evals += b.jac_evals, s.newton_iters += b.newton_iters;
   s.newton_fails += b.newton_fails, s.error_test_fails += b.error_test_fails;
-  s.jac_rhs_evals = impl_->jac_rhs_evals;  // counted by the Jacobian routine itself, never reset
+  s.jac_rhs_evals = impl_->jacobian.rhs_evals();  // counted by the Jacobian routine itself, never reset
   return s;
 }
 
@@ -258,7 +213,7 @@ CvodeStats CvodeIntegrator::counters_since_reinit() const {
   m.check(CVodeGetNumErrTestFails(m.mem, &s.error_test_fails), "CVodeGetNumErrTestFails");
   m.check(CVodeGetLastOrder(m.mem, &s.last_order), "CVodeGetLastOrder");
   m.check(CVodeGetLastStep(m.mem, &s.last_step), "CVodeGetLastStep");
-  s.jac_rhs_evals = m.jac_rhs_evals;
+  s.jac_rhs_evals = m.jacobian.rhs_evals();
   return s;
 }
 

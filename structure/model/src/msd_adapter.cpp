@@ -2,7 +2,6 @@
 #include "cosim/structure/msd_adapter.hpp"
 
 #include "cosim/log.hpp"
-#include "cosim/structure/cvode_integrator.hpp"
 #include "cosim/structure/msd_model.hpp"
 #include "cosim/structure/parameters.hpp"
 
@@ -17,7 +16,7 @@ namespace {
 class MsdAdapter : public StructureAdapter {
  public:
   MsdAdapter(const MsdParameters& p, const RunSettings& run) : model_(p), t_(run.t_start) {
-    integrator_ = std::make_unique<CvodeIntegrator>(model_, t_, model_.initial_state(), cvode_settings(model_));
+    integrator_ = make_integrator(model_, t_, model_.initial_state());
     diagnose();
   }
 
@@ -54,7 +53,8 @@ class MsdAdapter : public StructureAdapter {
     id_.power = r.series("/structure/power", "W", 5,
                          "whole system: rate of work of the pressure loads, normal dampers, meridional and line "
                          "dampers, line and payload drag, and the support; their sum is d/dt of /structure/energy");
-    id_.cvode = r.series("/structure/cvode_steps", "1", 0, "CVODE internal steps since the start");
+    id_.steps = r.series("/structure/integrator_steps", "1", 0,
+                         "internal steps of the structure's integrator since the start (CVODE's, or the DIRK's substeps)");
 
     // Fixed data: the model as built.
     const auto& m = model_.node_mass();
@@ -88,7 +88,7 @@ class MsdAdapter : public StructureAdapter {
     } catch (const std::invalid_argument& e) {
       throw std::runtime_error(std::string("structure: bad loads at step ") + std::to_string(step_) + ": " + e.what());
     }
-    integrator_->advance_to(t + dt, step_);  // throws CvodeError with flag name, step and time
+    integrator_->advance_to(t + dt, step_);  // throws IntegratorError with flag name, step and time
     t_ = t + dt;
     ++step_;
     diagnose();
@@ -125,7 +125,7 @@ class MsdAdapter : public StructureAdapter {
     r.append(id_.energy, {N * d_.kinetic_energy, N * d_.elastic_energy, N * d_.gravity_energy});
     const MsdPower& w = d_.power;
     r.append(id_.power, {N * w.pressure, N * w.normal_damping, N * w.meridional_damping, N * w.drag, N * w.support});
-    r.append(id_.cvode, static_cast<double>(integrator_->stats().steps));
+    r.append(id_.steps, static_cast<double>(integrator_->stats().steps));
   }
 
   ProgressValues progress() const override {
@@ -140,7 +140,9 @@ class MsdAdapter : public StructureAdapter {
   // Implicit coupling. CVODE keeps a history (order, step size, Nordsieck
   // array) that cannot be saved, so a checkpoint restarts the integrator at the
   // saved state: the first attempt of a step and every repetition then start
-  // alike, and a repeated step is bit-identical to the first.
+  // alike, and a repeated step is bit-identical to the first. The DIRK is a
+  // one-step method: its whole state is y (and the bulge angles' warm start),
+  // and it starts every window afresh anyway.
   bool can_add_interface_mass() const override { return true; }
   void set_interface_added_mass(const std::vector<double>& mass_per_area) override {
     model_.set_interface_added_mass(mass_per_area);
@@ -161,9 +163,9 @@ class MsdAdapter : public StructureAdapter {
   }
 
   void finish() override {
-    const CvodeStats s = integrator_->stats();
+    const IntegratorStats s = integrator_->stats();
     std::ostringstream o;
-    o << "CVODE: " << s.steps << " steps, " << s.rhs_evals << " RHS evaluations (+" << s.jac_rhs_evals
+    o << integrator_->name() << ": " << s.steps << " steps, " << s.rhs_evals << " RHS evaluations (+" << s.jac_rhs_evals
       << " for Jacobians), " << s.jac_evals << " Jacobians, " << s.error_test_fails << " error-test failures, "
       << s.newton_fails << " Newton failures over " << step_ << " coupling steps";
     log::info(o.str());
@@ -196,7 +198,7 @@ class MsdAdapter : public StructureAdapter {
 
   struct Ids {
     Recorder::SeriesId cx, cy, cu, cv, lx, ly, lu, lv, tension, psi, hoop, volume, pressure_force, reaction, py, pv,
-        pa, pf, energy, power, cvode;
+        pa, pf, energy, power, steps;
   };
 
   struct Checkpoint {
@@ -206,7 +208,7 @@ class MsdAdapter : public StructureAdapter {
   };
 
   MsdModel model_;
-  std::unique_ptr<CvodeIntegrator> integrator_;
+  std::unique_ptr<OdeIntegrator> integrator_;
   Checkpoint checkpoint_;
   MsdDiagnostics d_;
   double t_;

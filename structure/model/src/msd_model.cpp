@@ -303,4 +303,20 @@ CvodeSettings cvode_settings(const MsdModel& model) {
   return s;
 }
 
+DirkSettings dirk_settings(const MsdModel& model) {
+  const auto& i = model.parameters().integrator;
+  DirkSettings s;
+  s.table = i.method == IntegratorSettings::Method::esdirk3 ? DirkSettings::Table::esdirk3 : DirkSettings::Table::trbdf2;
+  s.substeps = i.substeps;
+  s.relative_tolerance = i.relative_tolerance;
+  s.absolute_tolerance = model.absolute_tolerances();
+  return s;
+}
+
+std::unique_ptr<OdeIntegrator> make_integrator(MsdModel& model, double t0, const std::vector<double>& y0) {
+  if (model.parameters().integrator.method == IntegratorSettings::Method::cvode)
+    return std::make_unique<CvodeIntegrator>(model, t0, y0, cvode_settings(model));
+  return std::make_unique<DirkIntegrator>(model, t0, y0, dirk_settings(model));
+}
+
 }  // namespace cosim::structure

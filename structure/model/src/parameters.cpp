@@ -31,6 +31,36 @@ void parse_starting_motion(const Config& c, MsdParameters& p) {
     throw c.error("initial_velocity_m_s", "a held support (apex_fixed, payload_fixed) starts at rest; use "
                                           "\"support\": \"released\" or \"towed\"");
 }
+
+// The integrator: the tolerances serve both methods (CVODE's error control,
+// the DIRK's Newton convergence test); the other keys belong to one method.
+void parse_integrator(const Config& integ, IntegratorSettings& it) {
+  const Bounds pos = Bounds::positive(), nonneg = Bounds::non_negative();
+  const std::string method = integ.string_or("method", "cvode", {"cvode", "trbdf2", "esdirk3"});
+  it.method = method == "trbdf2"    ? IntegratorSettings::Method::trbdf2
+              : method == "esdirk3" ? IntegratorSettings::Method::esdirk3
+                                    : IntegratorSettings::Method::cvode;
+  it.relative_tolerance = integ.real_or("relative_tolerance", 1e-6, {1e-14, 1e-2, false, false});
+  it.position_tolerance = integ.real_or("position_tolerance_m", 1e-7, pos);
+  it.velocity_tolerance = integ.real_or("velocity_tolerance_m_per_s", 1e-5, pos);
+  if (it.method == IntegratorSettings::Method::cvode) {
+    if (integ.has("substeps_per_coupling_step"))
+      throw integ.error("substeps_per_coupling_step", "applies to a fixed-step method (\"method\": \"trbdf2\" or "
+                                                      "\"esdirk3\") only; CVODE chooses its own steps");
+    it.linear_solver = integ.string_or("linear_solver", "band", {"band", "dense"}) == "dense"
+                           ? IntegratorSettings::LinearSolver::dense
+                           : IntegratorSettings::LinearSolver::band;
+    it.max_steps = integ.integer_or("max_steps_per_coupling_step", 20000, 10, 100000000);
+    it.max_order = static_cast<int>(integ.integer_or("max_order", 5, 1, 5));
+    it.max_step = integ.real_or("max_step_s", 0.0, nonneg);
+    return;
+  }
+  for (const char* key : {"max_steps_per_coupling_step", "max_order", "max_step_s"})
+    if (integ.has(key)) throw integ.error(key, "applies to \"method\": \"cvode\" only");
+  it.linear_solver = IntegratorSettings::LinearSolver::band;
+  (void)integ.string_or("linear_solver", "band", {"band"});  // the fixed-step methods solve with the band solver
+  it.substeps = static_cast<int>(integ.integer_or("substeps_per_coupling_step", it.substeps, 1, 10000));
+}
 }  // namespace
 
 MsdParameters parse_msd_parameters(const Config& c, ParticipantAir& air) {
@@ -84,17 +114,7 @@ MsdParameters parse_msd_parameters(const Config& c, ParticipantAir& air) {
         shape.real_or("cone_angle_deg", p.initial_shape.line_angle / kDeg, {-60.0, 80.0, true, true}) * kDeg;
   }
 
-  const Config integ = c.optional_section("integrator");
-  auto& it = p.integrator;
-  it.linear_solver = integ.string_or("linear_solver", "band", {"band", "dense"}) == "dense"
-                         ? IntegratorSettings::LinearSolver::dense
-                         : IntegratorSettings::LinearSolver::band;
-  it.relative_tolerance = integ.real_or("relative_tolerance", 1e-6, {1e-14, 1e-2, false, false});
-  it.position_tolerance = integ.real_or("position_tolerance_m", 1e-7, pos);
-  it.velocity_tolerance = integ.real_or("velocity_tolerance_m_per_s", 1e-5, pos);
-  it.max_steps = integ.integer_or("max_steps_per_coupling_step", 20000, 10, 100000000);
-  it.max_order = static_cast<int>(integ.integer_or("max_order", 5, 1, 5));
-  it.max_step = integ.real_or("max_step_s", 0.0, nonneg);
+  parse_integrator(c.optional_section("integrator"), p.integrator);
 
   try {
     (void)initial_shape(p);

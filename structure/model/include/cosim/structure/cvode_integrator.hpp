@@ -6,26 +6,13 @@
 // failure throws CvodeError with the flag's name, the coupling step and the time.
 #pragma once
 
+#include "cosim/structure/ode_integrator.hpp"
+
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace cosim::structure {
-
-class OdeSystem {
- public:
-  virtual ~OdeSystem() = default;
-  virtual int size() const = 0;
-  virtual void rhs(double t, const double* y, double* ydot) = 0;
-  // Band solver: half-bandwidths of the Jacobian, and the (few) columns whose
-  // influence reaches outside the band; the band Jacobian is built by
-  // differences with those columns perturbed on their own so they do not
-  // pollute the band (their out-of-band entries are left out of the matrix).
-  virtual int upper_bandwidth() const { return size() - 1; }
-  virtual int lower_bandwidth() const { return size() - 1; }
-  virtual std::vector<int> out_of_band_columns() const { return {}; }
-};
 
 struct CvodeSettings {
   enum class LinearSolver { band, dense } linear_solver = LinearSolver::band;
@@ -36,39 +23,24 @@ struct CvodeSettings {
   double max_step = 0.0;                   // 0: unlimited
 };
 
-class CvodeError : public std::runtime_error {
- public:
-  CvodeError(const std::string& what, std::string flag) : std::runtime_error(what), flag_(std::move(flag)) {}
-  const std::string& flag() const { return flag_; }
+using CvodeError = IntegratorError;
+using CvodeStats = IntegratorStats;
 
- private:
-  std::string flag_;
-};
-
-struct CvodeStats {
-  long steps = 0, rhs_evals = 0, jac_evals = 0, newton_iters = 0, newton_fails = 0, error_test_fails = 0;
-  long jac_rhs_evals = 0;  // RHS calls spent on the difference Jacobian
-  int last_order = 0;
-  double last_step = 0.0;
-};
-
-class CvodeIntegrator {
+class CvodeIntegrator : public OdeIntegrator {
  public:
   CvodeIntegrator(OdeSystem& system, double t0, const std::vector<double>& y0, const CvodeSettings& settings);
   ~CvodeIntegrator();
   CvodeIntegrator(const CvodeIntegrator&) = delete;
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
 
-  // Integrates from time() to exactly t_end (> time()). `step` only labels errors.
-  void advance_to(double t_end, long step);
-  // Restarts from (t0, y0), e.g. after an external change of the state.
-  void reinit(double t0, const std::vector<double>& y0);
-
-  double time() const { return t_; }
-  const double* state() const;
-  std::vector<double> state_vector() const;
+  void advance_to(double t_end, long step) override;
+  void reinit(double t0, const std::vector<double>& y0) override;
+  double time() const override { return t_; }
+  const double* state() const override;
   // Counts since construction, over every reinit (CVodeReInit zeroes CVODE's own).
-  CvodeStats stats() const;
+  CvodeStats stats() const override;
+  std::string name() const override { return "CVODE"; }
+  int size() const override;
 
  private:
   CvodeStats counters_since_reinit() const;

@@ -18,9 +18,11 @@
 #pragma once
 
 #include "cosim/structure/cvode_integrator.hpp"
+#include "cosim/structure/dirk_integrator.hpp"
 #include "cosim/structure/meridional_springs.hpp"
 #include "cosim/structure/parameters.hpp"
 
+#include <memory>
 #include <vector>
 
 namespace cosim::structure {
@@ -62,6 +64,8 @@ class MsdModel : public OdeSystem {
   int upper_bandwidth() const override { return 7; }
   int lower_bandwidth() const override { return 7; }
   std::vector<int> out_of_band_columns() const override { return {payload_offset_ + 1}; }
+  std::vector<double> warm_start() const override { return psi_; }
+  void restore_warm_start(const std::vector<double>& psi) override { psi_ = psi; }
 
   // Pressure difference lower minus upper at the canopy nodes [Pa], held until
   // changed. Throws std::invalid_argument for a wrong size or a non-finite value.
@@ -117,7 +121,10 @@ class MsdModel : public OdeSystem {
   bool power_wanted_ = false;  // evaluate() sums power_ only for diagnose()
 };
 
-// The model's integrator settings in CVODE form (tolerances per component).
+// The model's integrator settings in CVODE and DIRK form (tolerances per component).
 CvodeSettings cvode_settings(const MsdModel& model);
+DirkSettings dirk_settings(const MsdModel& model);
+// The integrator the parameters choose (integrator.method), started at (t0, y0).
+std::unique_ptr<OdeIntegrator> make_integrator(MsdModel& model, double t0, const std::vector<double>& y0);
 
 }  // namespace cosim::structure

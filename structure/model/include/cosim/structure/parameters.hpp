@@ -27,13 +27,17 @@ struct InitialShapeSpec {
 };
 
 struct IntegratorSettings {
+  // CVODE (adaptive BDF, restarted at every checkpoint) or a fixed-step
+  // L-stable DIRK (dirk_integrator.hpp) with `substeps` equal steps per coupling step.
+  enum class Method { cvode, trbdf2, esdirk3 } method = Method::cvode;
+  int substeps = 2;                  // DIRK: substeps per coupling step
   enum class LinearSolver { band, dense } linear_solver = LinearSolver::band;
   double relative_tolerance = 1e-6;
   double position_tolerance = 1e-7;  // absolute [m]
   double velocity_tolerance = 1e-5;  // absolute [m/s]
-  long max_steps = 20000;            // internal steps per coupling step
-  int max_order = 5;
-  double max_step = 0.0;             // [s]; 0: no limit
+  long max_steps = 20000;            // CVODE: internal steps per coupling step
+  int max_order = 5;                 // CVODE
+  double max_step = 0.0;             // CVODE [s]; 0: no limit
 };
 
 struct MsdParameters {

@@ -1,0 +1,264 @@
+// DirkIntegrator: ARKODE ARKStep (SUNDIALS 6.4), fixed step, implicit only; see dirk_integrator.hpp.
+#include "cosim/structure/dirk_integrator.hpp"
+
+#include "band_jacobian.hpp"
+
+#include <arkode/arkode_arkstep.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_band.h>
+#include <sunmatrix/sunmatrix_band.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <exception>
+#include <sstream>
+
+namespace cosim::structure {
+
+namespace {
+
+std::string flag_name(long flag) {
+  char* name = ARKStepGetReturnFlagName(flag);  // malloc'ed by ARKODE
+  std::string s = name ? name : "ARK_UNKNOWN";
+  std::free(name);
+  return s;
+}
+
+ARKODE_DIRKTableID table_id(DirkSettings::Table table) {
+  return table == DirkSettings::Table::esdirk3 ? ARKODE_ARK324L2SA_DIRK_4_2_3 : ARKODE_TRBDF2_3_3_2;
+}
+
+}  // namespace
+
+std::string table_name(DirkSettings::Table table) {
+  return table == DirkSettings::Table::esdirk3 ? "esdirk3" : "trbdf2";
+}
+
+struct DirkIntegrator::Impl {
+  OdeSystem& system;
+  DirkSettings settings;
+  int n;
+  SUNContext ctx = nullptr;
+  N_Vector y = nullptr, atol = nullptr;
+  SUNMatrix A = nullptr;
+  SUNMatrix window_jacobian = nullptr;  // df/dy at the start of the windows from window_t, window_y
+  SUNLinearSolver LS = nullptr;
+  void* mem = nullptr;
+  std::string last_message;        // from ARKODE's error handler
+  std::exception_ptr rhs_failure;  // an exception thrown inside the RHS
+  BandJacobian jacobian;
+  bool jacobian_kept = false;  // window_jacobian belongs to (window_t, window_y)
+  double window_t = 0.0, h = 0.0;
+  std::vector<double> window_y, f0, weights;
+  bool window_start = false;   // the next Jacobian request is the window's first
+  long jacobians = 0, jacobian_f0_evals = 0;
+  IntegratorStats before_reinit;  // ARKODE's counts before the last ARKStepReInit
+
+  Impl(OdeSystem& s, const DirkSettings& st) : system(s), settings(st), n(s.size()), jacobian(s), f0(n), weights(n) {}
+  ~Impl() {
+    if (mem) ARKStepFree(&mem);
+    if (LS) SUNLinSolFree(LS);
+    for (SUNMatrix M : {A, window_jacobian})
+      if (M) SUNMatDestroy(M);
+    for (N_Vector v : {y, atol})
+      if (v) N_VDestroy(v);
+    if (ctx) SUNContext_Free(&ctx);
+  }
+
+  void check(int flag, const char* call) const {
+    if (flag < 0) throw IntegratorError(std::string(call) + " failed: " + flag_name(flag) + " " + last_message, flag_name(flag));
+  }
+
+  int call_rhs(double t, const double* yv, double* f) {
+    try {
+      system.rhs(t, yv, f);
+    } catch (...) {
+      rhs_failure = std::current_exception();
+      return -1;  // unrecoverable
+    }
+    for (int i = 0; i < n; ++i)
+      if (!std::isfinite(f[i])) return 1;  // recoverable, but a fixed step cannot shrink: the step fails
+    return 0;
+  }
+
+  static int rhs(realtype t, N_Vector yv, N_Vector ydot, void* user) {
+    return static_cast<Impl*>(user)->call_rhs(t, N_VGetArrayPointer(yv), N_VGetArrayPointer(ydot));
+  }
+
+  static void error_handler(int code, const char* module, const char* function, char* msg, void* user) {
+    auto* self = static_cast<Impl*>(user);
+    std::ostringstream o;
+    o << "(" << (module ? module : "") << "::" << (function ? function : "") << ", code " << code
+      << ": " << (msg ? msg : "") << ")";
+    self->last_message = o.str();
+  }
+
+  // The error weights 1 / (rtol |y_i| + atol_i), ARKODE's, for the difference increments.
+  void set_weights(const double* yv) {
+    const double* a = N_VGetArrayPointer(atol);
+    for (int i = 0; i < n; ++i) weights[i] = 1.0 / (settings.relative_tolerance * std::abs(yv[i]) + a[i]);
+  }
+
+  // Difference Jacobian at yv (restored on return) with f(t, yv) = fy; the
+  // warm start of the system is left as it was, so that the Newton solves
+  // after it start alike whether or not the Jacobian was computed.
+  int fresh_jacobian(double t, double* yv, const double* fy, SUNMatrix J) {
+    const std::vector<double> warm = system.warm_start();
+    set_weights(yv);
+    const int r = jacobian.evaluate([&](const double* yy, double* f) { return call_rhs(t, yy, f); }, yv, fy,
+                                    weights.data(), h, J);
+    system.restore_warm_start(warm);
+    ++jacobians;
+    return r;
+  }
+
+  static int band_jacobian(realtype t, N_Vector yv, N_Vector fy, SUNMatrix J, void* user, N_Vector, N_Vector,
+                           N_Vector) {
+    auto* self = static_cast<Impl*>(user);
+    if (!self->window_start) return self->fresh_jacobian(t, N_VGetArrayPointer(yv), N_VGetArrayPointer(fy), J);
+    // The window's first request: the Jacobian at the window's start state,
+    // whatever the stage predictor ARKODE asks at, kept for the windows that
+    // start from the same state.
+    self->window_start = false;
+    if (!self->jacobian_kept) {
+      const std::vector<double> warm = self->system.warm_start();
+      const int r = self->call_rhs(self->window_t, self->window_y.data(), self->f0.data());
+      ++self->jacobian_f0_evals;
+      self->system.restore_warm_start(warm);
+      if (r != 0) return r;
+      if (int rj = self->fresh_jacobian(self->window_t, self->window_y.data(), self->f0.data(), self->window_jacobian))
+        return rj;
+      self->jacobian_kept = true;
+    }
+    return SUNMatCopy(self->window_jacobian, J) == SUNMAT_SUCCESS ? 0 : -1;
+  }
+
+  void create(double t0, const std::vector<double>& y0) {
+    check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
+    y = N_VNew_Serial(n, ctx);
+    atol = N_VNew_Serial(n, ctx);
+    if (!y || !atol) throw IntegratorError("N_VNew_Serial failed", "ARK_MEM_FAIL");
+    std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(y));
+    std::copy(settings.absolute_tolerance.begin(), settings.absolute_tolerance.end(), N_VGetArrayPointer(atol));
+    mem = ARKStepCreate(nullptr, &Impl::rhs, t0, y, ctx);
+    if (!mem) throw IntegratorError("ARKStepCreate failed", "ARK_MEM_FAIL");
+    check(ARKStepSetErrHandlerFn(mem, &Impl::error_handler, this), "ARKStepSetErrHandlerFn");
+    check(ARKStepSetUserData(mem, this), "ARKStepSetUserData");
+    check(ARKStepSVtolerances(mem, settings.relative_tolerance, atol), "ARKStepSVtolerances");
+    check(ARKStepSetTableNum(mem, table_id(settings.table), ARKODE_ERK_NONE), "ARKStepSetTableNum");
+    check(ARKStepSetMaxNonlinIters(mem, settings.max_newton_iterations), "ARKStepSetMaxNonlinIters");
+    // A stage's f from its Newton solution, f = (z - z_pred) / gamma, instead of one more RHS call.
+    if (!std::getenv("NODEDUCE")) check(ARKStepSetDeduceImplicitRhs(mem, SUNTRUE), "ARKStepSetDeduceImplicitRhs");
+    const int mu = system.upper_bandwidth(), ml = system.lower_bandwidth();
+    A = SUNBandMatrix(n, mu, ml, ctx);
+    window_jacobian = SUNBandMatrix(n, mu, ml, ctx);
+    if (!A || !window_jacobian) throw IntegratorError("SUNBandMatrix failed", "ARK_MEM_FAIL");
+    LS = SUNLinSol_Band(y, A, ctx);
+    if (!LS) throw IntegratorError("SUNLinSol_Band failed", "ARK_MEM_FAIL");
+    check(ARKStepSetLinearSolver(mem, LS, A), "ARKStepSetLinearSolver");
+    check(ARKStepSetJacFn(mem, &Impl::band_jacobian), "ARKStepSetJacFn");
+  }
+
+  IntegratorStats counters_since_reinit() const {
+    IntegratorStats s;
+    long fe = 0, fi = 0;
+    check(ARKStepGetNumSteps(mem, &s.steps), "ARKStepGetNumSteps");
+    check(ARKStepGetNumRhsEvals(mem, &fe, &fi), "ARKStepGetNumRhsEvals");
+    s.rhs_evals = fe + fi;
+    check(ARKStepGetNumNonlinSolvIters(mem, &s.newton_iters), "ARKStepGetNumNonlinSolvIters");
+    check(ARKStepGetNumNonlinSolvConvFails(mem, &s.newton_fails), "ARKStepGetNumNonlinSolvConvFails");
+    check(ARKStepGetNumErrTestFails(mem, &s.error_test_fails), "ARKStepGetNumErrTestFails");
+    return s;
+  }
+};
+
+DirkIntegrator::DirkIntegrator(OdeSystem& system, double t0, const std::vector<double>& y0,
+                               const DirkSettings& settings)
+    : impl_(std::make_unique<Impl>(system, settings)), t_(t0) {
+  if (static_cast<int>(y0.size()) != system.size() ||
+      static_cast<int>(settings.absolute_tolerance.size()) != system.size())
+    throw std::invalid_argument("DirkIntegrator: state or tolerance size differs from the system's");
+  if (settings.substeps < 1) throw std::invalid_argument("DirkIntegrator: substeps must be >= 1");
+  impl_->create(t0, y0);
+}
+
+DirkIntegrator::~DirkIntegrator() = default;
+
+void DirkIntegrator::advance_to(double t_end, long step) {
+  auto& m = *impl_;
+  if (!(t_end > t_)) {
+    std::ostringstream o;
+    o << "DIRK: step " << step << ": end time " << t_end << " s is not after the current time " << t_ << " s";
+    throw IntegratorError(o.str(), "ARK_ILL_INPUT");
+  }
+  m.last_message.clear();
+  m.rhs_failure = nullptr;
+  const double* y = N_VGetArrayPointer(m.y);
+  if (m.jacobian_kept && !(m.window_t == t_ && std::equal(m.window_y.begin(), m.window_y.end(), y)))
+    m.jacobian_kept = false;
+  if (!m.jacobian_kept) m.window_t = t_, m.window_y.assign(y, y + m.n);
+  m.window_start = true;
+  const IntegratorStats before = m.counters_since_reinit();
+  m.before_reinit.steps += before.steps, m.before_reinit.rhs_evals += before.rhs_evals;
+  m.before_reinit.newton_iters += before.newton_iters, m.before_reinit.newton_fails += before.newton_fails;
+  m.before_reinit.error_test_fails += before.error_test_fails;
+  // A fresh start: no stage predictor, step counter or Jacobian age carried from the last window.
+  m.check(ARKStepReInit(m.mem, nullptr, &Impl::rhs, t_, m.y), "ARKStepReInit");
+  const int substeps = m.settings.substeps;
+  m.h = (t_end - t_) / substeps;
+  double t = t_;
+  for (int i = 0; i < substeps; ++i) {
+    // The last substep ends exactly at t_end (the sum of the others may miss it by round-off).
+    const double h = i + 1 < substeps ? m.h : t_end - t;
+    int flag = ARKStepSetFixedStep(m.mem, h);
+    if (flag >= 0) flag = ARKStepEvolve(m.mem, t_end, m.y, &t, ARK_ONE_STEP);
+    if (flag >= 0) continue;
+    ARKStepGetCurrentTime(m.mem, &t);
+    std::ostringstream o;
+    o.precision(10);
+    o << "ARKODE (" << name() << ", " << substeps << " substeps) failed with " << flag_name(flag)
+      << " at coupling step " << step << ", t = " << t << " s (advancing to " << t_end << " s)";
+    if (m.rhs_failure) {
+      try {
+        std::rethrow_exception(m.rhs_failure);
+      } catch (const std::exception& e) {
+        o << ": the model raised: " << e.what();
+      }
+    } else {
+      o << " " << m.last_message;
+    }
+    throw IntegratorError(o.str(), flag_name(flag));
+  }
+  t_ = t_end;
+}
+
+void DirkIntegrator::reinit(double t0, const std::vector<double>& y0) {
+  auto& m = *impl_;
+  if (static_cast<int>(y0.size()) != m.n) throw std::invalid_argument("DirkIntegrator::reinit: wrong state size");
+  // Nothing else to reset: every window starts afresh (advance_to).
+  std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(m.y));
+  t_ = t0;
+}
+
+const double* DirkIntegrator::state() const { return N_VGetArrayPointer(impl_->y); }
+
+int DirkIntegrator::size() const { return impl_->n; }
+
+std::string DirkIntegrator::name() const { return "DIRK " + table_name(impl_->settings.table); }
+
+IntegratorStats DirkIntegrator::stats() const {
+  const auto& m = *impl_;
+  IntegratorStats s = m.counters_since_reinit();
+  const IntegratorStats& b = m.before_reinit;
+  s.steps += b.steps, s.rhs_evals += b.rhs_evals, s.newton_iters += b.newton_iters;
+  s.newton_fails += b.newton_fails, s.error_test_fails += b.error_test_fails;
+  s.jac_evals = m.jacobians;
+  s.jac_rhs_evals = m.jacobian.rhs_evals() + m.jacobian_f0_evals;
+  s.last_order = m.settings.table == DirkSettings::Table::esdirk3 ? 3 : 2;
+  s.last_step = m.h;
+  return s;
+}
+
+}  // namespace cosim::structure
