@@ -16,7 +16,7 @@
 // CVODE reference at tolerances 1e-12 on the same (piecewise constant) loads.
 //   build/bin/structure_step_bench [steps = 300]
 #include "cosim/structure/cvode_integrator.hpp"
-#include "cosim/structure/dirk_integrator.hpp"
+#include "cosim/structure/fixed_step_integrator.hpp"
 #include "cosim/structure/msd_model.hpp"
 #include "cosim/structure/parameters.hpp"
 
@@ -137,13 +137,14 @@ int main(int argc, char** argv) {
   struct Case {
     std::string label;
     IntegratorSettings::Method method;
-    int substeps;
+    double max_substep;  // [s]
+    int newton_iterations;
   };
   using M = IntegratorSettings::Method;
-  const std::vector<Case> cases = {{"cvode (before)", M::cvode, 0}, {"trbdf2 x 1", M::trbdf2, 1},
-                                   {"trbdf2 x 2", M::trbdf2, 2},    {"trbdf2 x 4", M::trbdf2, 4},
-                                   {"trbdf2 x 8", M::trbdf2, 8},    {"esdirk3 x 1", M::esdirk3, 1},
-                                   {"esdirk3 x 2", M::esdirk3, 2},  {"esdirk3 x 4", M::esdirk3, 4}};
+  const std::vector<Case> cases = {
+      {"cvode (before)", M::cvode, 0, 0},  {"rk2, h 5e-5", M::rk2, 5e-5, 0},   {"rk2, h 2.5e-5", M::rk2, 2.5e-5, 0},
+      {"rk3, h 1e-4", M::rk3, 1e-4, 0},    {"rk3, h 5e-5", M::rk3, 5e-5, 0},   {"rk3, h 2.5e-5", M::rk3, 2.5e-5, 0},
+      {"trbdf2, h 1e-4", M::trbdf2, 1e-4, 0}};
   std::printf("  %-16s %9s %9s %9s %9s %8s %9s %11s %10s %10s\n", "integrator", "median", "p90", "mean", "RHS/it",
               "jac/step", "steps/it", "pos. error", "payload v", "force");
   std::printf("  %-16s %9s %9s %9s %9s %8s %9s %11s %10s %10s\n", "", "[us/it]", "[us/it]", "[us/it]", "", "", "",
@@ -151,8 +152,15 @@ int main(int argc, char** argv) {
   for (const Case& c : cases) {
     MsdParameters p = base;
     p.integrator.method = c.method;
-    if (c.substeps > 0) p.integrator.substeps = c.substeps;
-    const Result r = run(p, steps, dt, 2);
+    p.integrator.max_substep = c.max_substep;
+    p.integrator.newton_iterations = c.newton_iterations;
+    Result r;
+    try {
+      r = run(p, steps, dt, 2);
+    } catch (const IntegratorError& e) {
+      std::printf("  %-16s fails: %s\n", c.label.c_str(), e.what());
+      continue;
+    }
     double mean = 0.0, err = 0.0;
     for (double v : r.us) mean += v;
     mean /= r.us.size();

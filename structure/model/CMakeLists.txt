@@ -10,8 +10,9 @@ add_library(cosim_structure_model
   src/initial_shape.cpp
   src/msd_model.cpp
   src/band_jacobian.cpp
+  src/guarded_rhs.cpp
   src/cvode_integrator.cpp
-  src/dirk_integrator.cpp)
+  src/fixed_step_integrator.cpp)
 target_include_directories(cosim_structure_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cosim_structure_model
   PUBLIC cosim_common
@@ -31,7 +32,7 @@ if(COSIM_BUILD_TESTS)
     tests/test_parameters.cpp
     tests/test_added_mass.cpp
     tests/test_cvode_integrator.cpp
-    tests/test_dirk_integrator.cpp)
+    tests/test_fixed_step_integrator.cpp)
   target_link_libraries(structure_model_tests PRIVATE cosim_structure_model GTest::gtest_main)
   gtest_discover_tests(structure_model_tests DISCOVERY_TIMEOUT 60)
 endif()

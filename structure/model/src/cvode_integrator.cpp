@@ -2,6 +2,7 @@
 #include "cosim/structure/cvode_integrator.hpp"
 
 #include "band_jacobian.hpp"
+#include "guarded_rhs.hpp"
 
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
@@ -40,11 +41,10 @@ struct CvodeIntegrator::Impl {
   SUNMatrix A = nullptr;
   SUNLinearSolver LS = nullptr;
   void* mem = nullptr;
-  std::string last_message;        // from CVODE's error handler
-  std::exception_ptr rhs_failure;  // an exception thrown inside the RHS
+  GuardedRhs call_rhs;
   BandJacobian jacobian;
 
-  Impl(OdeSystem& s, const CvodeSettings& st) : system(s), settings(st), n(s.size()), jacobian(s) {}
+  Impl(OdeSystem& s, const CvodeSettings& st) : system(s), settings(st), n(s.size()), call_rhs(s), jacobian(s) {}
   ~Impl() {
     if (mem) CVodeFree(&mem);
     if (LS) SUNLinSolFree(LS);
@@ -55,32 +55,11 @@ struct CvodeIntegrator::Impl {
   }
 
   void check(int flag, const char* call) const {
-    if (flag < 0) throw CvodeError(std::string(call) + " failed: " + flag_name(flag) + " " + last_message, flag_name(flag));
-  }
-
-  // The system's RHS; an exception is kept for the error message.
-  int call_rhs(double t, const double* y, double* f) {
-    try {
-      system.rhs(t, y, f);
-    } catch (...) {
-      rhs_failure = std::current_exception();
-      return -1;  // unrecoverable
-    }
-    for (int i = 0; i < n; ++i)
-      if (!std::isfinite(f[i])) return 1;  // recoverable: CVODE retries with a smaller step
-    return 0;
+    if (flag < 0) throw CvodeError(std::string(call) + " failed: " + flag_name(flag) + call_rhs.reason(), flag_name(flag));
   }
 
   static int rhs(realtype t, N_Vector yv, N_Vector ydot, void* user) {
     return static_cast<Impl*>(user)->call_rhs(t, N_VGetArrayPointer(yv), N_VGetArrayPointer(ydot));
-  }
-
-  static void error_handler(int code, const char* module, const char* function, char* msg, void* user) {
-    auto* self = static_cast<Impl*>(user);
-    std::ostringstream o;
-    o << "(" << (module ? module : "") << "::" << (function ? function : "") << ", code " << code
-      << ": " << (msg ? msg : "") << ")";
-    self->last_message = o.str();
   }
 
   // The band Jacobian by differences (band_jacobian.hpp), CVODE's error weights and step.
@@ -105,7 +84,7 @@ struct CvodeIntegrator::Impl {
     std::copy(settings.absolute_tolerance.begin(), settings.absolute_tolerance.end(), N_VGetArrayPointer(atol));
     mem = CVodeCreate(CV_BDF, ctx);
     if (!mem) throw CvodeError("CVodeCreate failed", "CV_MEM_FAIL");
-    check(CVodeSetErrHandlerFn(mem, &Impl::error_handler, this), "CVodeSetErrHandlerFn");
+    check(CVodeSetErrHandlerFn(mem, &GuardedRhs::error_handler, &call_rhs), "CVodeSetErrHandlerFn");
     check(CVodeInit(mem, &Impl::rhs, t0, y), "CVodeInit");
     check(CVodeSetUserData(mem, this), "CVodeSetUserData");
     check(CVodeSVtolerances(mem, settings.relative_tolerance, atol), "CVodeSVtolerances");
@@ -148,8 +127,7 @@ void CvodeIntegrator::advance_to(double t_end, long step) {
     o << "CVODE: step " << step << ": end time " << t_end << " s is not after the current time " << t_ << " s";
     throw CvodeError(o.str(), "CV_ILL_INPUT");
   }
-  m.last_message.clear();
-  m.rhs_failure = nullptr;
+  m.call_rhs.clear();
   int flag = CVodeSetStopTime(m.mem, t_end);
   if (flag >= 0) {
     realtype t_reached = t_;
@@ -159,20 +137,10 @@ void CvodeIntegrator::advance_to(double t_end, long step) {
       return;
     }
     CVodeGetCurrentTime(m.mem, &t_reached);
-    if (m.rhs_failure) {
-      try {
-        std::rethrow_exception(m.rhs_failure);
-      } catch (const std::exception& e) {
-        std::ostringstream o;
-        o << "CVODE failed with " << flag_name(flag) << " at coupling step " << step << ", t = " << t_reached
-          << " s: the model raised: " << e.what();
-        throw CvodeError(o.str(), flag_name(flag));
-      }
-    }
     std::ostringstream o;
     o.precision(10);
     o << "CVODE failed with " << flag_name(flag) << " at coupling step " << step << ", t = " << t_reached
-      << " s (advancing to " << t_end << " s) " << m.last_message;
+      << " s (advancing to " << t_end << " s)" << m.call_rhs.reason();
     throw CvodeError(o.str(), flag_name(flag));
   }
   std::ostringstream o;

@@ -303,11 +303,15 @@ CvodeSettings cvode_settings(const MsdModel& model) {
   return s;
 }
 
-DirkSettings dirk_settings(const MsdModel& model) {
+FixedStepSettings fixed_step_settings(const MsdModel& model) {
   const auto& i = model.parameters().integrator;
-  DirkSettings s;
-  s.table = i.method == IntegratorSettings::Method::esdirk3 ? DirkSettings::Table::esdirk3 : DirkSettings::Table::trbdf2;
-  s.substeps = i.substeps;
+  FixedStepSettings s;
+  using M = IntegratorSettings::Method;
+  using T = FixedStepSettings::Table;
+  s.table = i.method == M::rk2 ? T::rk2 : i.method == M::trbdf2 ? T::trbdf2 : i.method == M::esdirk3 ? T::esdirk3 : T::rk3;
+  s.substeps = std::max(1, i.substeps);
+  s.max_substep = i.substeps > 0 ? 0.0 : i.max_substep;
+  s.newton_iterations = i.newton_iterations;
   s.relative_tolerance = i.relative_tolerance;
   s.absolute_tolerance = model.absolute_tolerances();
   return s;
@@ -316,7 +320,7 @@ DirkSettings dirk_settings(const MsdModel& model) {
 std::unique_ptr<OdeIntegrator> make_integrator(MsdModel& model, double t0, const std::vector<double>& y0) {
   if (model.parameters().integrator.method == IntegratorSettings::Method::cvode)
     return std::make_unique<CvodeIntegrator>(model, t0, y0, cvode_settings(model));
-  return std::make_unique<DirkIntegrator>(model, t0, y0, dirk_settings(model));
+  return std::make_unique<FixedStepIntegrator>(model, t0, y0, fixed_step_settings(model));
 }
 
 }  // namespace cosim::structure

@@ -36,17 +36,21 @@ void parse_starting_motion(const Config& c, MsdParameters& p) {
 // the DIRK's Newton convergence test); the other keys belong to one method.
 void parse_integrator(const Config& integ, IntegratorSettings& it) {
   const Bounds pos = Bounds::positive(), nonneg = Bounds::non_negative();
-  const std::string method = integ.string_or("method", "cvode", {"cvode", "trbdf2", "esdirk3"});
-  it.method = method == "trbdf2"    ? IntegratorSettings::Method::trbdf2
-              : method == "esdirk3" ? IntegratorSettings::Method::esdirk3
-                                    : IntegratorSettings::Method::cvode;
+  const std::string method = integ.string_or("method", "cvode", {"cvode", "rk2", "rk3", "trbdf2", "esdirk3"});
+  using M = IntegratorSettings::Method;
+  it.method = method == "rk2"       ? M::rk2
+              : method == "rk3"     ? M::rk3
+              : method == "trbdf2"  ? M::trbdf2
+              : method == "esdirk3" ? M::esdirk3
+                                    : M::cvode;
   it.relative_tolerance = integ.real_or("relative_tolerance", 1e-6, {1e-14, 1e-2, false, false});
   it.position_tolerance = integ.real_or("position_tolerance_m", 1e-7, pos);
   it.velocity_tolerance = integ.real_or("velocity_tolerance_m_per_s", 1e-5, pos);
   if (it.method == IntegratorSettings::Method::cvode) {
-    if (integ.has("substeps_per_coupling_step"))
-      throw integ.error("substeps_per_coupling_step", "applies to a fixed-step method (\"method\": \"trbdf2\" or "
-                                                      "\"esdirk3\") only; CVODE chooses its own steps");
+    for (const char* key : {"substeps_per_coupling_step", "max_substep_s", "newton_iterations_per_stage"})
+      if (integ.has(key))
+        throw integ.error(key, "applies to a fixed-step method (\"rk2\", \"rk3\", \"trbdf2\", \"esdirk3\") only; "
+                               "CVODE chooses its own steps");
     it.linear_solver = integ.string_or("linear_solver", "band", {"band", "dense"}) == "dense"
                            ? IntegratorSettings::LinearSolver::dense
                            : IntegratorSettings::LinearSolver::band;
@@ -59,7 +63,18 @@ void parse_integrator(const Config& integ, IntegratorSettings& it) {
     if (integ.has(key)) throw integ.error(key, "applies to \"method\": \"cvode\" only");
   it.linear_solver = IntegratorSettings::LinearSolver::band;
   (void)integ.string_or("linear_solver", "band", {"band"});  // the fixed-step methods solve with the band solver
-  it.substeps = static_cast<int>(integ.integer_or("substeps_per_coupling_step", it.substeps, 1, 10000));
+  if (integ.has("substeps_per_coupling_step") && integ.has("max_substep_s"))
+    throw integ.error("max_substep_s", "give either substeps_per_coupling_step or max_substep_s, not both");
+  if (integ.has("substeps_per_coupling_step")) {
+    it.substeps = static_cast<int>(integ.integer_or("substeps_per_coupling_step", 1, 1, 100000));
+    it.max_substep = 0.0;
+  } else {
+    it.max_substep = integ.real_or("max_substep_s", it.max_substep, {0.0, 1.0, true, true});
+  }
+  const bool implicit = it.method == M::trbdf2 || it.method == M::esdirk3;
+  if (!implicit && integ.has("newton_iterations_per_stage"))
+    throw integ.error("newton_iterations_per_stage", "applies to an implicit method (\"trbdf2\", \"esdirk3\") only");
+  it.newton_iterations = static_cast<int>(integ.integer_or("newton_iterations_per_stage", 0, 0, 20));
 }
 }  // namespace
 

@@ -1,7 +1,8 @@
 // The MSD structure as the coupling engine drives it (MsdAdapter): a step
 // repeated after restore_checkpoint() gives the same state bit for bit, also
 // after another trial load between the repeats (a coupling iterate): the CVODE
-// history and the bulge angles' Newton warm start are part of the checkpoint.
+// history and the bulge angles' Newton warm start are part of the checkpoint;
+// the fixed-step methods restart every step anyway.
 #include "cosim/recorder.hpp"
 #include "cosim/structure/msd_adapter.hpp"
 
@@ -12,8 +13,8 @@
 using namespace cosim;
 
 namespace {
-Config c9_case() {
-  return Config::from_json(nlohmann::json::parse(R"({
+Config c9_case(const std::string& method) {
+  auto j = nlohmann::json::parse(R"({
     "run": {"t_end_s": 0.02, "dt_max_s": 1e-3},
     "structure": {
       "gores": 28, "constructed_diameter_m": 4.2672, "canopy_nodes": 25, "line_nodes": 15,
@@ -25,7 +26,9 @@ Config c9_case() {
       "line_diameter_m": 0.0016, "line_drag_coefficient": 1.2,
       "initial_shape": {"kind": "cone_cap", "line_angle_deg": 15},
       "integrator": {"relative_tolerance": 1e-8, "position_tolerance_m": 1e-10, "velocity_tolerance_m_per_s": 1e-8}
-    }})"));
+    }})");
+  j["structure"]["integrator"]["method"] = method;
+  return Config::from_json(j);
 }
 
 InterfaceLoads pressure(double scale, std::size_t n) {
@@ -35,12 +38,14 @@ InterfaceLoads pressure(double scale, std::size_t n) {
 }
 }  // namespace
 
-TEST(MsdAdapter, RepeatedStepIsBitIdenticalToTheFirstAttempt) {
-  const Config config = c9_case();
+class MsdAdapterRepeat : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(MsdAdapterRepeat, RepeatedStepIsBitIdenticalToTheFirstAttempt) {
+  const Config config = c9_case(GetParam());
   ParticipantAir air(CaseAir::parse(config));
   auto structure =
       structure::make_msd_adapter(config.section("structure"), RunSettings::parse(config.section("run")), air);
-  Recorder recorder(::testing::TempDir() + "msd_adapter_checkpoint.h5", 10);
+  Recorder recorder(::testing::TempDir() + "msd_adapter_checkpoint_" + GetParam() + ".h5", 10);
   structure->start(recorder);
   const std::size_t n = structure->initial_state().size();
   const double dt = 1e-3;
@@ -64,3 +69,5 @@ TEST(MsdAdapter, RepeatedStepIsBitIdenticalToTheFirstAttempt) {
     t += dt;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Integrators, MsdAdapterRepeat, ::testing::Values("cvode", "rk2", "rk3"));

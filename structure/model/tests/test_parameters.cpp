@@ -129,3 +129,42 @@ TEST(Parameters, AirDensityIsTheCaseAir) {
     EXPECT_EQ(e.path(), "structure.air_density_kg_per_m3");
   }
 }
+
+// The integrator keys: the method's own keys read, another method's keys refused.
+TEST(Parameters, IntegratorKeysBelongToTheirMethod) {
+  nlohmann::json s = c9_section();
+  s["integrator"]["method"] = "rk2";
+  nlohmann::json doc{{"structure", s}};
+  const Config c = Config::from_json(doc);
+  ParticipantAir air(CaseAir::parse(c));
+  const MsdParameters p = parse_msd_parameters(c.section("structure"), air);
+  EXPECT_EQ(p.integrator.method, IntegratorSettings::Method::rk2);
+  EXPECT_EQ(p.integrator.max_substep, 2.5e-5);  // the default
+  EXPECT_EQ(fixed_step_settings(MsdModel(p)).table, FixedStepSettings::Table::rk2);
+  // An old case without the key: CVODE, as before.
+  nlohmann::json old = c9_section();
+  nlohmann::json old_doc{{"structure", old}};
+  const Config oc = Config::from_json(old_doc);
+  EXPECT_EQ(parse_msd_parameters(oc.section("structure"), air).integrator.method, IntegratorSettings::Method::cvode);
+
+  auto with = [&](const char* method, const char* key, nlohmann::json value) {
+    nlohmann::json t = c9_section();
+    t["integrator"]["method"] = method;
+    t["integrator"][key] = value;
+    return error_path(t);
+  };
+  EXPECT_EQ(with("rk2", "max_order", 3), "structure.integrator.max_order");
+  EXPECT_EQ(with("rk3", "linear_solver", "dense"), "structure.integrator.linear_solver");
+  EXPECT_EQ(with("cvode", "substeps_per_coupling_step", 4), "structure.integrator.substeps_per_coupling_step");
+  EXPECT_EQ(with("cvode", "max_substep_s", 1e-5), "structure.integrator.max_substep_s");
+  EXPECT_EQ(with("rk2", "newton_iterations_per_stage", 2), "structure.integrator.newton_iterations_per_stage");
+  EXPECT_EQ(with("trbdf2", "newton_iterations_per_stage", 2), "");
+  EXPECT_EQ(with("rk2", "max_substep_s", 0.0), "structure.integrator.max_substep_s");
+  EXPECT_EQ(with("rk2", "substeps_per_coupling_step", 0), "structure.integrator.substeps_per_coupling_step");
+  EXPECT_EQ(with("euler", "max_substep_s", 1e-5), "structure.integrator.method");
+  nlohmann::json both = c9_section();
+  both["integrator"]["method"] = "rk2";
+  both["integrator"]["max_substep_s"] = 1e-5;
+  both["integrator"]["substeps_per_coupling_step"] = 4;
+  EXPECT_EQ(error_path(both), "structure.integrator.max_substep_s");
+}

@@ -18,7 +18,7 @@
 #pragma once
 
 #include "cosim/structure/cvode_integrator.hpp"
-#include "cosim/structure/dirk_integrator.hpp"
+#include "cosim/structure/fixed_step_integrator.hpp"
 #include "cosim/structure/meridional_springs.hpp"
 #include "cosim/structure/parameters.hpp"
 
@@ -123,7 +123,7 @@ class MsdModel : public OdeSystem {
 
 // The model's integrator settings in CVODE and DIRK form (tolerances per component).
 CvodeSettings cvode_settings(const MsdModel& model);
-DirkSettings dirk_settings(const MsdModel& model);
+FixedStepSettings fixed_step_settings(const MsdModel& model);
 // The integrator the parameters choose (integrator.method), started at (t0, y0).
 std::unique_ptr<OdeIntegrator> make_integrator(MsdModel& model, double t0, const std::vector<double>& y0);
 

@@ -2,7 +2,7 @@
 // they advance, their statistics and errors, and the interface the adapter
 // drives (advance one coupling step exactly to its end, restart from a state).
 // Two implementations: CvodeIntegrator (adaptive BDF, cvode_integrator.hpp)
-// and DirkIntegrator (a fixed-step L-stable DIRK, dirk_integrator.hpp).
+// and FixedStepIntegrator (a fixed-step L-stable DIRK, fixed_step_integrator.hpp).
 #pragma once
 
 #include <stdexcept>

@@ -28,9 +28,11 @@ struct InitialShapeSpec {
 
 struct IntegratorSettings {
   // CVODE (adaptive BDF, restarted at every checkpoint) or a fixed-step
-  // L-stable DIRK (dirk_integrator.hpp) with `substeps` equal steps per coupling step.
-  enum class Method { cvode, trbdf2, esdirk3 } method = Method::cvode;
-  int substeps = 2;                  // DIRK: substeps per coupling step
+  // Runge-Kutta method (fixed_step_integrator.hpp) with equal substeps per coupling step.
+  enum class Method { cvode, rk2, rk3, trbdf2, esdirk3 } method = Method::cvode;
+  int substeps = 0;                  // fixed step: substeps per coupling step, or (0)
+  double max_substep = 2.5e-5;       // fixed step: the fewest substeps no longer than this [s]
+  int newton_iterations = 0;         // implicit tables: per stage; 0: until converged to the tolerances
   enum class LinearSolver { band, dense } linear_solver = LinearSolver::band;
   double relative_tolerance = 1e-6;
   double position_tolerance = 1e-7;  // absolute [m]

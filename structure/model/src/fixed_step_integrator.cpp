@@ -1,13 +1,15 @@
-// DirkIntegrator: ARKODE ARKStep (SUNDIALS 6.4), fixed step, implicit only; see dirk_integrator.hpp.
-#include "cosim/structure/dirk_integrator.hpp"
+// FixedStepIntegrator: ARKODE ARKStep (SUNDIALS 6.4), fixed step, implicit only; see fixed_step_integrator.hpp.
+#include "cosim/structure/fixed_step_integrator.hpp"
 
 #include "band_jacobian.hpp"
+#include "guarded_rhs.hpp"
 
 #include <arkode/arkode_arkstep.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_band.h>
 #include <sunmatrix/sunmatrix_band.h>
+#include <sunnonlinsol/sunnonlinsol_newton.h>
 
 #include <algorithm>
 #include <cmath>
@@ -26,28 +28,44 @@ std::string flag_name(long flag) {
   return s;
 }
 
-ARKODE_DIRKTableID table_id(DirkSettings::Table table) {
-  return table == DirkSettings::Table::esdirk3 ? ARKODE_ARK324L2SA_DIRK_4_2_3 : ARKODE_TRBDF2_3_3_2;
+using Table = FixedStepSettings::Table;
+
+ARKODE_DIRKTableID implicit_table(Table table) {
+  return table == Table::esdirk3  ? ARKODE_ARK324L2SA_DIRK_4_2_3
+         : table == Table::trbdf2 ? ARKODE_TRBDF2_3_3_2
+                                  : ARKODE_DIRK_NONE;
+}
+
+ARKODE_ERKTableID explicit_table(Table table) {
+  return table == Table::rk2 ? ARKODE_HEUN_EULER_2_1_2 : table == Table::rk3 ? ARKODE_KNOTH_WOLKE_3_3 : ARKODE_ERK_NONE;
 }
 
 }  // namespace
 
-std::string table_name(DirkSettings::Table table) {
-  return table == DirkSettings::Table::esdirk3 ? "esdirk3" : "trbdf2";
+std::string table_name(Table table) {
+  switch (table) {
+    case Table::rk2: return "rk2";
+    case Table::rk3: return "rk3";
+    case Table::trbdf2: return "trbdf2";
+    case Table::esdirk3: return "esdirk3";
+  }
+  return "?";
 }
 
-struct DirkIntegrator::Impl {
+bool is_implicit(Table table) { return table == Table::trbdf2 || table == Table::esdirk3; }
+
+struct FixedStepIntegrator::Impl {
   OdeSystem& system;
-  DirkSettings settings;
+  FixedStepSettings settings;
   int n;
   SUNContext ctx = nullptr;
   N_Vector y = nullptr, atol = nullptr;
   SUNMatrix A = nullptr;
   SUNMatrix window_jacobian = nullptr;  // df/dy at the start of the windows from window_t, window_y
   SUNLinearSolver LS = nullptr;
+  SUNNonlinearSolver NLS = nullptr;
   void* mem = nullptr;
-  std::string last_message;        // from ARKODE's error handler
-  std::exception_ptr rhs_failure;  // an exception thrown inside the RHS
+  GuardedRhs call_rhs;
   BandJacobian jacobian;
   bool jacobian_kept = false;  // window_jacobian belongs to (window_t, window_y)
   double window_t = 0.0, h = 0.0;
@@ -56,9 +74,10 @@ struct DirkIntegrator::Impl {
   long jacobians = 0, jacobian_f0_evals = 0;
   IntegratorStats before_reinit;  // ARKODE's counts before the last ARKStepReInit
 
-  Impl(OdeSystem& s, const DirkSettings& st) : system(s), settings(st), n(s.size()), jacobian(s), f0(n), weights(n) {}
+  Impl(OdeSystem& s, const FixedStepSettings& st) : system(s), settings(st), n(s.size()), call_rhs(s), jacobian(s), f0(n), weights(n) {}
   ~Impl() {
     if (mem) ARKStepFree(&mem);
+    if (NLS) SUNNonlinSolFree(NLS);
     if (LS) SUNLinSolFree(LS);
     for (SUNMatrix M : {A, window_jacobian})
       if (M) SUNMatDestroy(M);
@@ -68,31 +87,19 @@ struct DirkIntegrator::Impl {
   }
 
   void check(int flag, const char* call) const {
-    if (flag < 0) throw IntegratorError(std::string(call) + " failed: " + flag_name(flag) + " " + last_message, flag_name(flag));
-  }
-
-  int call_rhs(double t, const double* yv, double* f) {
-    try {
-      system.rhs(t, yv, f);
-    } catch (...) {
-      rhs_failure = std::current_exception();
-      return -1;  // unrecoverable
-    }
-    for (int i = 0; i < n; ++i)
-      if (!std::isfinite(f[i])) return 1;  // recoverable, but a fixed step cannot shrink: the step fails
-    return 0;
+    if (flag < 0)
+      throw IntegratorError(std::string(call) + " failed: " + flag_name(flag) + call_rhs.reason(), flag_name(flag));
   }
 
   static int rhs(realtype t, N_Vector yv, N_Vector ydot, void* user) {
     return static_cast<Impl*>(user)->call_rhs(t, N_VGetArrayPointer(yv), N_VGetArrayPointer(ydot));
   }
 
-  static void error_handler(int code, const char* module, const char* function, char* msg, void* user) {
-    auto* self = static_cast<Impl*>(user);
-    std::ostringstream o;
-    o << "(" << (module ? module : "") << "::" << (function ? function : "") << ", code " << code
-      << ": " << (msg ? msg : "") << ")";
-    self->last_message = o.str();
+  // A fixed number of Newton iterations: "converged" after the K-th, whatever the correction.
+  static int fixed_count_test(SUNNonlinearSolver nls, N_Vector, N_Vector, realtype, N_Vector, void* user) {
+    int m = 0;
+    if (SUNNonlinSolGetCurIter(nls, &m) != SUN_NLS_SUCCESS) return -1;
+    return m + 1 >= static_cast<Impl*>(user)->settings.newton_iterations ? SUN_NLS_SUCCESS : SUN_NLS_CONTINUE;
   }
 
   // The error weights 1 / (rtol |y_i| + atol_i), ARKODE's, for the difference increments.
@@ -142,15 +149,25 @@ struct DirkIntegrator::Impl {
     if (!y || !atol) throw IntegratorError("N_VNew_Serial failed", "ARK_MEM_FAIL");
     std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(y));
     std::copy(settings.absolute_tolerance.begin(), settings.absolute_tolerance.end(), N_VGetArrayPointer(atol));
-    mem = ARKStepCreate(nullptr, &Impl::rhs, t0, y, ctx);
+    const bool implicit = is_implicit(settings.table);
+    mem = implicit ? ARKStepCreate(nullptr, &Impl::rhs, t0, y, ctx) : ARKStepCreate(&Impl::rhs, nullptr, t0, y, ctx);
     if (!mem) throw IntegratorError("ARKStepCreate failed", "ARK_MEM_FAIL");
-    check(ARKStepSetErrHandlerFn(mem, &Impl::error_handler, this), "ARKStepSetErrHandlerFn");
+    check(ARKStepSetErrHandlerFn(mem, &GuardedRhs::error_handler, &call_rhs), "ARKStepSetErrHandlerFn");
     check(ARKStepSetUserData(mem, this), "ARKStepSetUserData");
     check(ARKStepSVtolerances(mem, settings.relative_tolerance, atol), "ARKStepSVtolerances");
-    check(ARKStepSetTableNum(mem, table_id(settings.table), ARKODE_ERK_NONE), "ARKStepSetTableNum");
-    check(ARKStepSetMaxNonlinIters(mem, settings.max_newton_iterations), "ARKStepSetMaxNonlinIters");
+    check(ARKStepSetTableNum(mem, implicit_table(settings.table), explicit_table(settings.table)), "ARKStepSetTableNum");
+    if (!implicit) return;
+    NLS = SUNNonlinSol_Newton(y, ctx);
+    if (!NLS) throw IntegratorError("SUNNonlinSol_Newton failed", "ARK_MEM_FAIL");
+    check(ARKStepSetNonlinearSolver(mem, NLS), "ARKStepSetNonlinearSolver");
+    if (settings.newton_iterations > 0) {
+      check(SUNNonlinSolSetConvTestFn(NLS, &Impl::fixed_count_test, this), "SUNNonlinSolSetConvTestFn");
+      check(ARKStepSetMaxNonlinIters(mem, settings.newton_iterations), "ARKStepSetMaxNonlinIters");
+    } else {
+      check(ARKStepSetMaxNonlinIters(mem, settings.max_newton_iterations), "ARKStepSetMaxNonlinIters");
+    }
     // A stage's f from its Newton solution, f = (z - z_pred) / gamma, instead of one more RHS call.
-    if (!std::getenv("NODEDUCE")) check(ARKStepSetDeduceImplicitRhs(mem, SUNTRUE), "ARKStepSetDeduceImplicitRhs");
+    check(ARKStepSetDeduceImplicitRhs(mem, SUNTRUE), "ARKStepSetDeduceImplicitRhs");
     const int mu = system.upper_bandwidth(), ml = system.lower_bandwidth();
     A = SUNBandMatrix(n, mu, ml, ctx);
     window_jacobian = SUNBandMatrix(n, mu, ml, ctx);
@@ -174,27 +191,27 @@ struct DirkIntegrator::Impl {
   }
 };
 
-DirkIntegrator::DirkIntegrator(OdeSystem& system, double t0, const std::vector<double>& y0,
-                               const DirkSettings& settings)
+FixedStepIntegrator::FixedStepIntegrator(OdeSystem& system, double t0, const std::vector<double>& y0,
+                               const FixedStepSettings& settings)
     : impl_(std::make_unique<Impl>(system, settings)), t_(t0) {
   if (static_cast<int>(y0.size()) != system.size() ||
       static_cast<int>(settings.absolute_tolerance.size()) != system.size())
-    throw std::invalid_argument("DirkIntegrator: state or tolerance size differs from the system's");
-  if (settings.substeps < 1) throw std::invalid_argument("DirkIntegrator: substeps must be >= 1");
+    throw std::invalid_argument("FixedStepIntegrator: state or tolerance size differs from the system's");
+  if (settings.substeps < 1 || settings.max_substep < 0.0)
+    throw std::invalid_argument("FixedStepIntegrator: substeps must be >= 1 and max_substep >= 0");
   impl_->create(t0, y0);
 }
 
-DirkIntegrator::~DirkIntegrator() = default;
+FixedStepIntegrator::~FixedStepIntegrator() = default;
 
-void DirkIntegrator::advance_to(double t_end, long step) {
+void FixedStepIntegrator::advance_to(double t_end, long step) {
   auto& m = *impl_;
   if (!(t_end > t_)) {
     std::ostringstream o;
     o << "DIRK: step " << step << ": end time " << t_end << " s is not after the current time " << t_ << " s";
     throw IntegratorError(o.str(), "ARK_ILL_INPUT");
   }
-  m.last_message.clear();
-  m.rhs_failure = nullptr;
+  m.call_rhs.clear();
   const double* y = N_VGetArrayPointer(m.y);
   if (m.jacobian_kept && !(m.window_t == t_ && std::equal(m.window_y.begin(), m.window_y.end(), y)))
     m.jacobian_kept = false;
@@ -205,8 +222,13 @@ void DirkIntegrator::advance_to(double t_end, long step) {
   m.before_reinit.newton_iters += before.newton_iters, m.before_reinit.newton_fails += before.newton_fails;
   m.before_reinit.error_test_fails += before.error_test_fails;
   // A fresh start: no stage predictor, step counter or Jacobian age carried from the last window.
-  m.check(ARKStepReInit(m.mem, nullptr, &Impl::rhs, t_, m.y), "ARKStepReInit");
-  const int substeps = m.settings.substeps;
+  if (is_implicit(m.settings.table))
+    m.check(ARKStepReInit(m.mem, nullptr, &Impl::rhs, t_, m.y), "ARKStepReInit");
+  else
+    m.check(ARKStepReInit(m.mem, &Impl::rhs, nullptr, t_, m.y), "ARKStepReInit");
+  const double max_h = m.settings.max_substep;
+  const int substeps =
+      max_h > 0.0 ? std::max(1, static_cast<int>(std::ceil((t_end - t_) / max_h * (1.0 - 1e-12)))) : m.settings.substeps;
   m.h = (t_end - t_) / substeps;
   double t = t_;
   for (int i = 0; i < substeps; ++i) {
@@ -218,37 +240,29 @@ void DirkIntegrator::advance_to(double t_end, long step) {
     ARKStepGetCurrentTime(m.mem, &t);
     std::ostringstream o;
     o.precision(10);
-    o << "ARKODE (" << name() << ", " << substeps << " substeps) failed with " << flag_name(flag)
+    o << name() << " (" << substeps << " substeps) failed with " << flag_name(flag)
       << " at coupling step " << step << ", t = " << t << " s (advancing to " << t_end << " s)";
-    if (m.rhs_failure) {
-      try {
-        std::rethrow_exception(m.rhs_failure);
-      } catch (const std::exception& e) {
-        o << ": the model raised: " << e.what();
-      }
-    } else {
-      o << " " << m.last_message;
-    }
+    o << m.call_rhs.reason();
     throw IntegratorError(o.str(), flag_name(flag));
   }
   t_ = t_end;
 }
 
-void DirkIntegrator::reinit(double t0, const std::vector<double>& y0) {
+void FixedStepIntegrator::reinit(double t0, const std::vector<double>& y0) {
   auto& m = *impl_;
-  if (static_cast<int>(y0.size()) != m.n) throw std::invalid_argument("DirkIntegrator::reinit: wrong state size");
+  if (static_cast<int>(y0.size()) != m.n) throw std::invalid_argument("FixedStepIntegrator::reinit: wrong state size");
   // Nothing else to reset: every window starts afresh (advance_to).
   std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(m.y));
   t_ = t0;
 }
 
-const double* DirkIntegrator::state() const { return N_VGetArrayPointer(impl_->y); }
+const double* FixedStepIntegrator::state() const { return N_VGetArrayPointer(impl_->y); }
 
-int DirkIntegrator::size() const { return impl_->n; }
+int FixedStepIntegrator::size() const { return impl_->n; }
 
-std::string DirkIntegrator::name() const { return "DIRK " + table_name(impl_->settings.table); }
+std::string FixedStepIntegrator::name() const { return "ARKODE " + table_name(impl_->settings.table); }
 
-IntegratorStats DirkIntegrator::stats() const {
+IntegratorStats FixedStepIntegrator::stats() const {
   const auto& m = *impl_;
   IntegratorStats s = m.counters_since_reinit();
   const IntegratorStats& b = m.before_reinit;
@@ -256,7 +270,7 @@ IntegratorStats DirkIntegrator::stats() const {
   s.newton_fails += b.newton_fails, s.error_test_fails += b.error_test_fails;
   s.jac_evals = m.jacobians;
   s.jac_rhs_evals = m.jacobian.rhs_evals() + m.jacobian_f0_evals;
-  s.last_order = m.settings.table == DirkSettings::Table::esdirk3 ? 3 : 2;
+  s.last_order = m.settings.table == Table::esdirk3 || m.settings.table == Table::rk3 ? 3 : 2;
   s.last_step = m.h;
   return s;
 }

@@ -1,8 +1,8 @@
-// DirkIntegrator (ARKODE's fixed-step TR-BDF2 and ESDIRK3) against exact
+// FixedStepIntegrator (ARKODE's fixed-step TR-BDF2 and ESDIRK3) against exact
 // solutions: the observed order of convergence in the substep, asserted; the
 // L-stable damping of a stiff mode; a repeated window bit for bit alike; and
 // errors that name the flag, the coupling step and the time.
-#include "cosim/structure/dirk_integrator.hpp"
+#include "cosim/structure/fixed_step_integrator.hpp"
 #include "cosim/structure/meridional_springs.hpp"
 
 #include <gtest/gtest.h>
@@ -14,10 +14,10 @@
 using namespace cosim::structure;
 
 namespace {
-using Table = DirkSettings::Table;
+using Table = FixedStepSettings::Table;
 
-DirkSettings settings(Table table, int substeps, int n) {
-  DirkSettings s;
+FixedStepSettings settings(Table table, int substeps, int n) {
+  FixedStepSettings s;
   s.table = table;
   s.substeps = substeps;
   s.relative_tolerance = 1e-10;  // the Newton solves converged far below the truncation error
@@ -57,7 +57,7 @@ double exact_stretch(double t) {
 double two_masses_error(Table table, int substeps) {
   TwoMasses sys(m1, m2, force, Segment{l0, k, c});
   const double L0 = l0 + x0;
-  DirkIntegrator integ(sys, 0.0, {-m2 / (m1 + m2) * L0, m1 / (m1 + m2) * L0, 0.0, 0.0}, settings(table, substeps, 4));
+  FixedStepIntegrator integ(sys, 0.0, {-m2 / (m1 + m2) * L0, m1 / (m1 + m2) * L0, 0.0, 0.0}, settings(table, substeps, 4));
   double worst = 0.0;
   for (int i = 1; i <= 10; ++i) {
     const double t = 0.1 * period * i;
@@ -76,7 +76,7 @@ struct Riccati : OdeSystem {
 
 double riccati_error(Table table, int substeps) {
   Riccati sys;
-  DirkIntegrator integ(sys, 0.0, {1.0}, settings(table, substeps, 1));
+  FixedStepIntegrator integ(sys, 0.0, {1.0}, settings(table, substeps, 1));
   for (int i = 1; i <= 4; ++i) integ.advance_to(0.5 * i, i);
   return std::abs(integ.state()[0] - 1.0 / 3.0);
 }
@@ -92,30 +92,52 @@ std::vector<double> observed_orders(F error) {
 }
 }  // namespace
 
-TEST(DirkIntegrator, TrBdf2IsSecondOrderOnTheDampedSpring) {
+TEST(FixedStepIntegrator, Rk2IsSecondOrderAndRk3ThirdOrderOnTheDampedSpring) {
+  for (double p : observed_orders([](int n) { return two_masses_error(Table::rk2, n); })) EXPECT_NEAR(p, 2.0, 0.15);
+  for (double p : observed_orders([](int n) { return two_masses_error(Table::rk3, n); })) EXPECT_NEAR(p, 3.0, 0.25);
+}
+
+TEST(FixedStepIntegrator, ExplicitOrdersHoldOnANonlinearEquation) {
+  for (double p : observed_orders([](int n) { return riccati_error(Table::rk2, n); })) EXPECT_NEAR(p, 2.0, 0.15);
+  for (double p : observed_orders([](int n) { return riccati_error(Table::rk3, n); })) EXPECT_NEAR(p, 3.0, 0.25);
+}
+
+// max_substep: the fewest equal substeps no longer than it.
+TEST(FixedStepIntegrator, MaxSubstepSetsTheSubstepCount) {
+  Riccati sys;
+  FixedStepSettings st = settings(Table::rk2, 1, 1);
+  st.max_substep = 0.1;
+  FixedStepIntegrator integ(sys, 0.0, {1.0}, st);
+  integ.advance_to(0.25, 0);  // 3 substeps of 0.0833 s
+  EXPECT_EQ(integ.stats().steps, 3);
+  integ.advance_to(0.45, 1);  // exactly 2 of 0.1 s
+  EXPECT_EQ(integ.stats().steps, 5);
+}
+
+TEST(FixedStepIntegrator, TrBdf2IsSecondOrderOnTheDampedSpring) {
   for (double p : observed_orders([](int n) { return two_masses_error(Table::trbdf2, n); })) EXPECT_NEAR(p, 2.0, 0.15);
   EXPECT_LT(two_masses_error(Table::trbdf2, 32), 1e-4 * x0);
 }
 
-TEST(DirkIntegrator, Esdirk3IsThirdOrderOnTheDampedSpring) {
+TEST(FixedStepIntegrator, Esdirk3IsThirdOrderOnTheDampedSpring) {
   for (double p : observed_orders([](int n) { return two_masses_error(Table::esdirk3, n); })) EXPECT_NEAR(p, 3.0, 0.25);
   EXPECT_LT(two_masses_error(Table::esdirk3, 32), 1e-6 * x0);
 }
 
-TEST(DirkIntegrator, OrdersHoldOnANonlinearEquation) {
+TEST(FixedStepIntegrator, OrdersHoldOnANonlinearEquation) {
   for (double p : observed_orders([](int n) { return riccati_error(Table::trbdf2, n); })) EXPECT_NEAR(p, 2.0, 0.15);
   for (double p : observed_orders([](int n) { return riccati_error(Table::esdirk3, n); })) EXPECT_NEAR(p, 3.0, 0.25);
 }
 
 // L-stability: a mode far stiffer than the step (lambda h = -1e4) is damped in
 // one step, where the trapezoidal rule would keep it (R(-inf) = -1).
-TEST(DirkIntegrator, DampsAStiffModeInOneStep) {
+TEST(FixedStepIntegrator, DampsAStiffModeInOneStep) {
   struct Stiff : OdeSystem {
     int size() const override { return 1; }
     void rhs(double, const double* y, double* f) override { f[0] = -1e7 * y[0]; }
   } sys;
   for (Table table : {Table::trbdf2, Table::esdirk3}) {
-    DirkIntegrator integ(sys, 0.0, {1.0}, settings(table, 1, 1));
+    FixedStepIntegrator integ(sys, 0.0, {1.0}, settings(table, 1, 1));
     integ.advance_to(1e-3, 0);
     EXPECT_LT(std::abs(integ.state()[0]), 1e-3) << table_name(table);
   }
@@ -123,8 +145,8 @@ TEST(DirkIntegrator, DampsAStiffModeInOneStep) {
 
 // A window started again from the same state gives the same state bit for
 // bit, also after a window under other loads in between (a coupling
-// iterate), and all of them share one Jacobian.
-TEST(DirkIntegrator, RepeatedWindowIsBitIdenticalAndSharesItsJacobian) {
+// iterate), and all of them share one Jacobian (implicit tables).
+TEST(FixedStepIntegrator, RepeatedWindowIsBitIdenticalAndSharesItsJacobian) {
   struct Forced : OdeSystem {
     double load = 1.0;
     int size() const override { return 4; }
@@ -133,7 +155,7 @@ TEST(DirkIntegrator, RepeatedWindowIsBitIdenticalAndSharesItsJacobian) {
       f[0] = y[2], f[1] = y[3], f[2] = T / 0.3, f[3] = (load - T) / 0.7;
     }
   } sys;
-  DirkIntegrator integ(sys, 0.0, {0.0, 1.05, 0.0, 0.0}, settings(Table::trbdf2, 4, 4));
+  FixedStepIntegrator integ(sys, 0.0, {0.0, 1.05, 0.0, 0.0}, settings(Table::trbdf2, 4, 4));
   const std::vector<double> start = integ.state_vector();
   integ.advance_to(1e-3, 0);
   const std::vector<double> first = integ.state_vector();
@@ -151,9 +173,21 @@ TEST(DirkIntegrator, RepeatedWindowIsBitIdenticalAndSharesItsJacobian) {
   integ.advance_to(2e-3, 1);
   EXPECT_EQ(integ.stats().jac_evals, jacobians + 1);
   EXPECT_EQ(integ.stats().steps, 4 * 4);
+  // The explicit tables: alike, bit for bit.
+  sys.load = 1.0;
+  FixedStepIntegrator rk(sys, 0.0, start, settings(Table::rk2, 4, 4));
+  rk.advance_to(1e-3, 0);
+  const std::vector<double> rk_first = rk.state_vector();
+  sys.load = 5.0;
+  rk.reinit(0.0, start);
+  rk.advance_to(1e-3, 0);
+  sys.load = 1.0;
+  rk.reinit(0.0, start);
+  rk.advance_to(1e-3, 0);
+  EXPECT_EQ(rk.state_vector(), rk_first);
 }
 
-TEST(DirkIntegrator, FailuresNameTheFlagTheStepAndTheTime) {
+TEST(FixedStepIntegrator, FailuresNameTheFlagTheStepAndTheTime) {
   struct Throws : OdeSystem {
     int size() const override { return 1; }
     void rhs(double t, const double* y, double* f) override {
@@ -161,7 +195,7 @@ TEST(DirkIntegrator, FailuresNameTheFlagTheStepAndTheTime) {
       f[0] = -y[0];
     }
   } sys;
-  DirkIntegrator integ(sys, 0.0, {1.0}, settings(Table::trbdf2, 2, 1));
+  FixedStepIntegrator integ(sys, 0.0, {1.0}, settings(Table::trbdf2, 2, 1));
   integ.advance_to(0.2, 6);
   try {
     integ.advance_to(0.4, 7);
