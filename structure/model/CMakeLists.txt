@@ -9,6 +9,7 @@ add_library(cosim_structure_model
   src/meridional_springs.cpp
   src/initial_shape.cpp
   src/msd_model.cpp
+  src/ode_integrator.cpp
   src/band_jacobian.cpp
   src/guarded_rhs.cpp
   src/cvode_integrator.cpp

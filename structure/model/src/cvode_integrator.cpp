@@ -23,12 +23,7 @@ namespace cosim::structure {
 
 namespace {
 
-std::string flag_name(long flag) {
-  char* name = CVodeGetReturnFlagName(flag);  // malloc'ed by CVODE
-  std::string s = name ? name : "CV_UNKNOWN";
-  std::free(name);
-  return s;
-}
+std::string flag_name(long flag) { return take_flag_name(CVodeGetReturnFlagName(flag), "CV_UNKNOWN"); }
 
 }  // namespace
 
@@ -112,9 +107,7 @@ struct CvodeIntegrator::Impl {
 CvodeIntegrator::CvodeIntegrator(OdeSystem& system, double t0, const std::vector<double>& y0,
                                  const CvodeSettings& settings)
     : impl_(std::make_unique<Impl>(system, settings)), t_(t0) {
-  if (static_cast<int>(y0.size()) != system.size() ||
-      static_cast<int>(settings.absolute_tolerance.size()) != system.size())
-    throw std::invalid_argument("CvodeIntegrator: state or tolerance size differs from the system's");
+  check_start(system, y0, settings.absolute_tolerance, "CvodeIntegrator");
   impl_->create(t0, y0);
 }
 
@@ -122,11 +115,7 @@ CvodeIntegrator::~CvodeIntegrator() = default;
 
 void CvodeIntegrator::advance_to(double t_end, long step) {
   auto& m = *impl_;
-  if (!(t_end > t_)) {
-    std::ostringstream o;
-    o << "CVODE: step " << step << ": end time " << t_end << " s is not after the current time " << t_ << " s";
-    throw CvodeError(o.str(), "CV_ILL_INPUT");
-  }
+  check_end_time(t_, t_end, step, "CVODE", "CV_ILL_INPUT");
   m.call_rhs.clear();
   int flag = CVodeSetStopTime(m.mem, t_end);
   if (flag >= 0) {

@@ -21,12 +21,7 @@ namespace cosim::structure {
 
 namespace {
 
-std::string flag_name(long flag) {
-  char* name = ARKStepGetReturnFlagName(flag);  // malloc'ed by ARKODE
-  std::string s = name ? name : "ARK_UNKNOWN";
-  std::free(name);
-  return s;
-}
+std::string flag_name(long flag) { return take_flag_name(ARKStepGetReturnFlagName(flag), "ARK_UNKNOWN"); }
 
 using Table = FixedStepSettings::Table;
 
@@ -194,9 +189,7 @@ struct FixedStepIntegrator::Impl {
 FixedStepIntegrator::FixedStepIntegrator(OdeSystem& system, double t0, const std::vector<double>& y0,
                                const FixedStepSettings& settings)
     : impl_(std::make_unique<Impl>(system, settings)), t_(t0) {
-  if (static_cast<int>(y0.size()) != system.size() ||
-      static_cast<int>(settings.absolute_tolerance.size()) != system.size())
-    throw std::invalid_argument("FixedStepIntegrator: state or tolerance size differs from the system's");
+  check_start(system, y0, settings.absolute_tolerance, "FixedStepIntegrator");
   if (settings.substeps < 1 || settings.max_substep < 0.0)
     throw std::invalid_argument("FixedStepIntegrator: substeps must be >= 1 and max_substep >= 0");
   impl_->create(t0, y0);
@@ -206,11 +199,7 @@ FixedStepIntegrator::~FixedStepIntegrator() = default;
 
 void FixedStepIntegrator::advance_to(double t_end, long step) {
   auto& m = *impl_;
-  if (!(t_end > t_)) {
-    std::ostringstream o;
-    o << "DIRK: step " << step << ": end time " << t_end << " s is not after the current time " << t_ << " s";
-    throw IntegratorError(o.str(), "ARK_ILL_INPUT");
-  }
+  check_end_time(t_, t_end, step, name(), "ARK_ILL_INPUT");
   m.call_rhs.clear();
   const double* y = N_VGetArrayPointer(m.y);
   if (m.jacobian_kept && !(m.window_t == t_ && std::equal(m.window_y.begin(), m.window_y.end(), y)))

@@ -2,6 +2,7 @@
 #include "guarded_rhs.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 namespace cosim::structure {
@@ -41,6 +42,12 @@ void GuardedRhs::error_handler(int code, const char* module, const char* functio
   o << "(" << (module ? module : "") << "::" << (function ? function : "") << ", code " << code << ": "
     << (msg ? msg : "") << ")";
   static_cast<GuardedRhs*>(user)->message_ = o.str();
+}
+
+std::string take_flag_name(char* name, const char* unknown) {
+  std::string s = name ? name : unknown;
+  std::free(name);
+  return s;
 }
 
 }  // namespace cosim::structure

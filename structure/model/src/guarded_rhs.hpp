@@ -31,4 +31,8 @@ class GuardedRhs {
   std::string message_;
 };
 
+// A flag's name as SUNDIALS's Get*ReturnFlagName gives it (a malloc'ed
+// string, freed here), or `unknown` for none.
+std::string take_flag_name(char* name, const char* unknown);
+
 }  // namespace cosim::structure

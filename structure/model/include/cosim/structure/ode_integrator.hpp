@@ -65,6 +65,13 @@ class OdeIntegrator {
   virtual int size() const = 0;
 };
 
+// The checks every integrator makes: a start state and tolerances of the
+// system's size (std::invalid_argument), an end time after the current one
+// (IntegratorError with `flag`, the solver's name for ill input).
+void check_start(const OdeSystem& system, const std::vector<double>& y0, const std::vector<double>& absolute_tolerance,
+                 const std::string& who);
+void check_end_time(double t, double t_end, long step, const std::string& who, const std::string& flag);
+
 inline std::vector<double> OdeIntegrator::state_vector() const {
   const double* y = state();
   return std::vector<double>(y, y + size());
