@@ -69,7 +69,8 @@ struct FixedStepIntegrator::Impl {
   long jacobians = 0, jacobian_f0_evals = 0;
   IntegratorStats before_reinit;  // ARKODE's counts before the last ARKStepReInit
 
-  Impl(OdeSystem& s, const FixedStepSettings& st) : system(s), settings(st), n(s.size()), call_rhs(s), jacobian(s), f0(n), weights(n) {}
+  Impl(OdeSystem& s, const FixedStepSettings& st)
+      : system(s), settings(st), n(s.size()), call_rhs(s), jacobian(s), f0(n), weights(n) {}
   ~Impl() {
     if (mem) ARKStepFree(&mem);
     if (NLS) SUNNonlinSolFree(NLS);

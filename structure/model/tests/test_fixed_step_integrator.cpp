@@ -1,7 +1,7 @@
-// FixedStepIntegrator (ARKODE's fixed-step TR-BDF2 and ESDIRK3) against exact
-// solutions: the observed order of convergence in the substep, asserted; the
-// L-stable damping of a stiff mode; a repeated window bit for bit alike; and
-// errors that name the flag, the coupling step and the time.
+// FixedStepIntegrator (ARKODE's fixed-step Heun, Knoth-Wolke RK3, TR-BDF2 and
+// ESDIRK3) against exact solutions: the observed order of convergence in the
+// substep, asserted; the L-stable damping of a stiff mode; a repeated window
+// bit for bit alike; and errors that name the flag, the coupling step and the time.
 #include "cosim/structure/fixed_step_integrator.hpp"
 #include "cosim/structure/meridional_springs.hpp"
 
