@@ -31,6 +31,51 @@ void parse_starting_motion(const Config& c, MsdParameters& p) {
     throw c.error("initial_velocity_m_per_s", "a held support (apex_fixed, payload_fixed) starts at rest; use "
                                           "\"support\": \"released\" or \"towed\"");
 }
+
+// The integrator: the tolerances serve both methods (CVODE's error control,
+// the DIRK's Newton convergence test); the other keys belong to one method.
+void parse_integrator(const Config& integ, IntegratorSettings& it) {
+  const Bounds pos = Bounds::positive(), nonneg = Bounds::non_negative();
+  const std::string method = integ.string_or("method", "cvode", {"cvode", "rk2", "rk3", "trbdf2", "esdirk3"});
+  using M = IntegratorSettings::Method;
+  it.method = method == "rk2"       ? M::rk2
+              : method == "rk3"     ? M::rk3
+              : method == "trbdf2"  ? M::trbdf2
+              : method == "esdirk3" ? M::esdirk3
+                                    : M::cvode;
+  it.relative_tolerance = integ.real_or("relative_tolerance", 1e-6, {1e-14, 1e-2, false, false});
+  it.position_tolerance = integ.real_or("position_tolerance_m", 1e-7, pos);
+  it.velocity_tolerance = integ.real_or("velocity_tolerance_m_per_s", 1e-5, pos);
+  if (it.method == IntegratorSettings::Method::cvode) {
+    for (const char* key : {"substeps_per_coupling_step", "max_substep_s", "newton_iterations_per_stage"})
+      if (integ.has(key))
+        throw integ.error(key, "applies to a fixed-step method (\"rk2\", \"rk3\", \"trbdf2\", \"esdirk3\") only; "
+                               "CVODE chooses its own steps");
+    it.linear_solver = integ.string_or("linear_solver", "band", {"band", "dense"}) == "dense"
+                           ? IntegratorSettings::LinearSolver::dense
+                           : IntegratorSettings::LinearSolver::band;
+    it.max_steps = integ.integer_or("max_steps_per_coupling_step", 20000, 10, 100000000);
+    it.max_order = static_cast<int>(integ.integer_or("max_order", 5, 1, 5));
+    it.max_step = integ.real_or("max_step_s", 0.0, nonneg);
+    return;
+  }
+  for (const char* key : {"max_steps_per_coupling_step", "max_order", "max_step_s"})
+    if (integ.has(key)) throw integ.error(key, "applies to \"method\": \"cvode\" only");
+  it.linear_solver = IntegratorSettings::LinearSolver::band;
+  (void)integ.string_or("linear_solver", "band", {"band"});  // the fixed-step methods solve with the band solver
+  if (integ.has("substeps_per_coupling_step") && integ.has("max_substep_s"))
+    throw integ.error("max_substep_s", "give either substeps_per_coupling_step or max_substep_s, not both");
+  if (integ.has("substeps_per_coupling_step")) {
+    it.substeps = static_cast<int>(integ.integer_or("substeps_per_coupling_step", 1, 1, 100000));
+    it.max_substep = 0.0;
+  } else {
+    it.max_substep = integ.real_or("max_substep_s", it.max_substep, {0.0, 1.0, true, true});
+  }
+  const bool implicit = it.method == M::trbdf2 || it.method == M::esdirk3;
+  if (!implicit && integ.has("newton_iterations_per_stage"))
+    throw integ.error("newton_iterations_per_stage", "applies to an implicit method (\"trbdf2\", \"esdirk3\") only");
+  it.newton_iterations = static_cast<int>(integ.integer_or("newton_iterations_per_stage", 0, 0, 20));
+}
 }  // namespace
 
 MsdParameters parse_msd_parameters(const Config& c, ParticipantAir& air) {
@@ -84,17 +129,7 @@ MsdParameters parse_msd_parameters(const Config& c, ParticipantAir& air) {
         shape.real_or("cone_angle_deg", p.initial_shape.line_angle / kDeg, {-60.0, 80.0, true, true}) * kDeg;
   }
 
-  const Config integ = c.optional_section("integrator");
-  auto& it = p.integrator;
-  it.linear_solver = integ.string_or("linear_solver", "band", {"band", "dense"}) == "dense"
-                         ? IntegratorSettings::LinearSolver::dense
-                         : IntegratorSettings::LinearSolver::band;
-  it.relative_tolerance = integ.real_or("relative_tolerance", 1e-6, {1e-14, 1e-2, false, false});
-  it.position_tolerance = integ.real_or("position_tolerance_m", 1e-7, pos);
-  it.velocity_tolerance = integ.real_or("velocity_tolerance_m_per_s", 1e-5, pos);
-  it.max_steps = integ.integer_or("max_steps_per_coupling_step", 20000, 10, 100000000);
-  it.max_order = static_cast<int>(integ.integer_or("max_order", 5, 1, 5));
-  it.max_step = integ.real_or("max_step_s", 0.0, nonneg);
+  parse_integrator(c.optional_section("integrator"), p.integrator);
 
   try {
     (void)initial_shape(p);

@@ -27,13 +27,19 @@ struct InitialShapeSpec {
 };
 
 struct IntegratorSettings {
+  // CVODE (adaptive BDF, restarted at every checkpoint) or a fixed-step
+  // Runge-Kutta method (fixed_step_integrator.hpp) with equal substeps per coupling step.
+  enum class Method { cvode, rk2, rk3, trbdf2, esdirk3 } method = Method::cvode;
+  int substeps = 0;                  // fixed step: substeps per coupling step, or (0)
+  double max_substep = 2.5e-5;       // fixed step: the fewest substeps no longer than this [s]
+  int newton_iterations = 0;         // implicit tables: per stage; 0: until converged to the tolerances
   enum class LinearSolver { band, dense } linear_solver = LinearSolver::band;
   double relative_tolerance = 1e-6;
   double position_tolerance = 1e-7;  // absolute [m]
   double velocity_tolerance = 1e-5;  // absolute [m/s]
-  long max_steps = 20000;            // internal steps per coupling step
-  int max_order = 5;
-  double max_step = 0.0;             // [s]; 0: no limit
+  long max_steps = 20000;            // CVODE: internal steps per coupling step
+  int max_order = 5;                 // CVODE
+  double max_step = 0.0;             // CVODE [s]; 0: no limit
 };
 
 struct MsdParameters {
