@@ -9,8 +9,8 @@ namespace cosim::grid {
 
 void BandLU::archive(StateArchive& a) {
   auto s = a.scope("band_lu");
-  a.field("n", n_), a.field("kl", kl_), a.field("ku", ku_), a.field("w", w_);
-  a.field("a", a_), a.field("lower", lower_), a.field("upper", upper_), a.field("pivot", pivot_);
+  a.field("n", n_), a.field("kl", kl_), a.field("ku", ku_), a.field("ld", ld_);
+  a.field("ab", ab_), a.field("pivot", pivot_);
 }
 
 void CoarseLines::archive(StateArchive& a) { a.field("fine", fine), a.field("left", left), a.field("weight", weight); }

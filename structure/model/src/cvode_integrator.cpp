@@ -38,6 +38,7 @@ struct CvodeIntegrator::Impl {
   void* mem = nullptr;
   GuardedRhs call_rhs;
   BandJacobian jacobian;
+  long jacobian_rhs_offset = 0;  // Jacobian RHS calls of the run a restart continues
 
   Impl(OdeSystem& s, const CvodeSettings& st) : system(s), settings(st), n(s.size()), call_rhs(s), jacobian(s) {}
   ~Impl() {
@@ -148,7 +149,7 @@ void CvodeIntegrator::reinit(double t0, const std::vector<double>& y0) {
 
 void CvodeIntegrator::continue_counts(const CvodeStats& before) {
   before_reinit_ = before;
-  impl_->jac_rhs_evals = before.jac_rhs_evals;
+  impl_->jacobian_rhs_offset = before.jac_rhs_evals - impl_->jacobian.rhs_evals();
 }
 
 const double* CvodeIntegrator::state() const { return N_VGetArrayPointer(impl_->y); }
@@ -160,7 +161,8 @@ CvodeStats CvodeIntegrator::stats() const {
   const CvodeStats& b = before_reinit_;
   s.steps += b.steps, s.rhs_evals += b.rhs_evals, s.jac_evals += b.jac_evals, s.newton_iters += b.newton_iters;
   s.newton_fails += b.newton_fails, s.error_test_fails += b.error_test_fails;
-  s.jac_rhs_evals = impl_->jacobian.rhs_evals();  // counted by the Jacobian routine itself, never reset
+  // counted by the Jacobian routine itself, never reset
+  s.jac_rhs_evals = impl_->jacobian.rhs_evals() + impl_->jacobian_rhs_offset;
   return s;
 }
 
