@@ -21,6 +21,8 @@ find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial sunlinsoldense sunlin
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
+# The fluid's kernels share their loops among threads (fluid.threads, docs/fluid.md).
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 if(COSIM_BUILD_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()

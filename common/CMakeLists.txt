@@ -1,7 +1,8 @@
 # common/: what every participant shares: case-file loading and validation,
 # the air (the "air" section, the standard atmosphere), the HDF5 recorder,
 # run settings, logging, canopy-shape geometry and the interface mapping
-# (Lagrange interpolation along arc length, used by the grid, the fluid and a stub).
+# (Lagrange interpolation along arc length, used by the grid, the fluid and a stub),
+# the thread count of the compute kernels (OpenMP).
 add_library(cosim_common
   src/config.cpp
   src/air.cpp
@@ -13,9 +14,11 @@ add_library(cosim_common
   src/geometry.cpp
   src/shape_sequence.cpp
   src/mapping.cpp
-  src/interrupt.cpp)
+  src/interrupt.cpp
+  src/threads.cpp)
 target_include_directories(cosim_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(cosim_common PUBLIC nlohmann_json::nlohmann_json hdf5::hdf5 Eigen3::Eigen)
+target_link_libraries(cosim_common PUBLIC nlohmann_json::nlohmann_json hdf5::hdf5 Eigen3::Eigen
+                                    PRIVATE OpenMP::OpenMP_CXX)
 
 if(COSIM_BUILD_TESTS)
   add_executable(common_tests tests/test_config.cpp tests/test_recorder.cpp tests/test_geometry.cpp

@@ -16,7 +16,9 @@ add_library(cosim_flow
 # StructuredGrid (a header-only struct) is the one type shared with the grid library.
 target_include_directories(cosim_flow PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                              ${PROJECT_SOURCE_DIR}/fluid/grid/include)
-target_link_libraries(cosim_flow PUBLIC cosim_common Eigen3::Eigen)
+target_link_libraries(cosim_flow PUBLIC cosim_common Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
+# The kernels' threads are fluid.threads (cosim/threads.hpp); Eigen's own stay off.
+target_compile_definitions(cosim_flow PRIVATE EIGEN_DONT_PARALLELIZE)
 
 if(COSIM_BUILD_TESTS)
   add_executable(flow_tests
@@ -56,6 +58,10 @@ if(TARGET cosim_grid)
   add_executable(fluid_step_bench ${PROJECT_SOURCE_DIR}/bench/fluid_step.cpp)
   target_link_libraries(fluid_step_bench PRIVATE cosim_flow cosim_grid)
   set_target_properties(fluid_step_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin/bench)
+  add_executable(fluid_kernels_bench ${PROJECT_SOURCE_DIR}/bench/fluid_kernels.cpp)
+  target_link_libraries(fluid_kernels_bench PRIVATE cosim_flow cosim_grid)
+  target_compile_definitions(fluid_kernels_bench PRIVATE COSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_target_properties(fluid_kernels_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin/bench)
 endif()
 
 # Validation cases (docs/validation.md): long runs through `cosim run`, labelled

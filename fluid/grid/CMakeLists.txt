@@ -13,7 +13,8 @@ add_library(cosim_grid
   src/quality.cpp
   src/grid_file.cpp)
 target_include_directories(cosim_grid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(cosim_grid PUBLIC cosim_common PRIVATE hdf5::hdf5)
+target_link_libraries(cosim_grid PUBLIC cosim_common PRIVATE hdf5::hdf5 OpenMP::OpenMP_CXX)
+target_compile_definitions(cosim_grid PRIVATE EIGEN_DONT_PARALLELIZE)  # the threads are fluid.threads
 
 add_executable(cgrid cgrid.cpp)
 target_link_libraries(cgrid PRIVATE cosim_grid cosim_common)

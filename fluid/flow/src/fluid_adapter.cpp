@@ -9,6 +9,7 @@
 #include "cosim/grid/c_grid.hpp"
 #include "cosim/grid/quality.hpp"
 #include "cosim/log.hpp"
+#include "cosim/threads.hpp"
 
 #include <algorithm>
 #include <array>
@@ -20,7 +21,8 @@ namespace {
 
 class AleFluidAdapter : public FluidAdapter {
  public:
-  AleFluidAdapter(const FluidSettings& s, const RunSettings& run) : s_(s), grid_(s.grid), t_(run.t_start) {
+  AleFluidAdapter(const FluidSettings& s, const RunSettings& run)
+      : s_(s), grid_(s.grid), t_(run.t_start), threads_(set_compute_threads(resolve_threads(s.threads))) {
     s_.snapshot_times_s = snapshot_schedule(s, run.t_start, run.t_end);
   }
 
@@ -87,6 +89,8 @@ class AleFluidAdapter : public FluidAdapter {
     r.write_attribute("/forces", "reference_area_m2", area_);
     r.write_attribute("/forces", "reference_speed_m_s", s_.reference_speed_m_s);
     r.write_attribute("/forces", "kinematic_viscosity_m2_s", s_.flow.kinematic_viscosity);
+    r.write_attribute("/fluid", "threads", threads_);
+    log::info("fluid: " + std::to_string(threads_) + (threads_ == 1 ? " thread" : " threads"));
     const StructuredGrid& g = grid();
     r.write_matrix("/grid/initial_x", "m", g.x, g.ni + 1, g.nj + 1, "initial C-grid vertices, radial");
     r.write_matrix("/grid/initial_y", "m", g.y, g.ni + 1, g.nj + 1, "initial C-grid vertices, axial");
@@ -266,6 +270,7 @@ class AleFluidAdapter : public FluidAdapter {
   StepReport report_;
   Ids ids_{};
   double t_ = 0, area_ = 1, drag_ = 0, pdrag_ = 0, last_dt_ = 0;
+  int threads_ = 1;  // of the kernels (fluid.threads resolved)
   std::array<double, 2> wall_power_{};
   long step_ = 0;
   std::size_t next_snapshot_ = 0;

@@ -71,6 +71,8 @@ FluidSettings parse_fluid_settings(const Config& c, ParticipantAir& air) {
   if (s.polar_grid && s.grid.body != grid::BodyKind::Solid)
     throw c.error("grid_generator", "\"polar\" needs grid.body = \"solid\"");
   s.porosity = parse_porosity(c.optional_section("porosity"));
+  // Threads of the kernels (docs/fluid.md, "Threads"): 1, the default, is the serial solver bit for bit.
+  s.threads = static_cast<int>(c.integer_or("threads", defaults.threads, 0, 1024));
   if (s.porosity.porous() && s.grid.body != grid::BodyKind::ThinShell)
     throw c.error("porosity", "a porous wall needs grid.body = \"thin_shell\" (the fabric between its two surfaces)");
   return s;

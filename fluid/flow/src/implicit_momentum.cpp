@@ -1,6 +1,10 @@
 // Backward-Euler momentum predictor with first-order implicit operator, see implicit_momentum.hpp.
 #include "cosim/flow/implicit_momentum.hpp"
 
+#include "cosim/threads.hpp"
+
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -31,64 +35,82 @@ void ImplicitMomentum::assemble(const FvMesh& m, double nu, double dt, const std
 }
 
 // Line i of cells j = 0 .. nj-1 solved exactly (Thomas) with the i-neighbours
-// held: the strong coupling across the thin wall cells is along j.
-double ImplicitMomentum::relax_line(int i, const std::vector<double>& ru, const std::vector<double>& rv,
-                                    std::vector<double>& du, std::vector<double>& dv) const {
+// held: the strong coupling across the thin wall cells is along j. The two
+// components share the matrix's off-diagonals but not its diagonal (the hoop
+// term), and never each other's values: each is relaxed on its own.
+double ImplicitMomentum::relax_line(int i, const std::vector<double>& diag, const std::vector<double>& r,
+                                    std::vector<double>& d, double* scratch) const {
   const FvMesh& m = *mesh_;
   const int ni = m.ni, nj = m.nj, base = m.cell(i, 0);
-  double* cu = scratch_.data();
-  double* cv = cu + nj;
-  double* xu = cv + nj;
-  double* xv = xu + nj;
+  double* cf = scratch;
+  double* x = cf + nj;
   // Forward elimination of  d_j x_j - lower_j x_(j-1) - upper_j x_(j+1) = rhs_j.
   for (int j = 0; j < nj; ++j) {
     const int c = base + j;
-    double su = ru[c], sv = rv[c];
-    if (i > 0) {
-      const double w = to_plus_[m.xi_face(i, j)];
-      su += w * du[c - nj], sv += w * dv[c - nj];
-    }
-    if (i < ni - 1) {
-      const double w = to_minus_[m.xi_face(i + 1, j)];
-      su += w * du[c + nj], sv += w * dv[c + nj];
-    }
+    double s = r[c];
+    if (i > 0) s += to_plus_[m.xi_face(i, j)] * d[c - nj];
+    if (i < ni - 1) s += to_minus_[m.xi_face(i + 1, j)] * d[c + nj];
     const double lower = j > 0 ? to_plus_[m.eta_face(i, j)] : 0.0;
     const double upper = j < nj - 1 ? to_minus_[m.eta_face(i, j + 1)] : 0.0;
-    const double cu_prev = j > 0 ? cu[j - 1] : 0.0, cv_prev = j > 0 ? cv[j - 1] : 0.0;
-    const double xu_prev = j > 0 ? xu[j - 1] : 0.0, xv_prev = j > 0 ? xv[j - 1] : 0.0;
-    const double bu = diag_u_[c] - lower * cu_prev, bv = diag_v_[c] - lower * cv_prev;
-    cu[j] = upper / bu, cv[j] = upper / bv;
-    xu[j] = (su + lower * xu_prev) / bu, xv[j] = (sv + lower * xv_prev) / bv;
+    const double c_prev = j > 0 ? cf[j - 1] : 0.0, x_prev = j > 0 ? x[j - 1] : 0.0;
+    const double b = diag[c] - lower * c_prev;
+    cf[j] = upper / b;
+    x[j] = (s + lower * x_prev) / b;
   }
   double change = 0;
   for (int j = nj - 1; j >= 0; --j) {
-    if (j < nj - 1) xu[j] += cu[j] * xu[j + 1], xv[j] += cv[j] * xv[j + 1];
+    if (j < nj - 1) x[j] += cf[j] * x[j + 1];
     const int c = base + j;
-    change = std::max(change, std::max(std::abs(xu[j] - du[c]), std::abs(xv[j] - dv[c])));
-    du[c] = xu[j], dv[c] = xv[j];
+    change = std::max(change, std::abs(x[j] - d[c]));
+    d[c] = x[j];
   }
   return change;
+}
+
+// One symmetric sweep (i forward, then backward) of one component: the
+// largest change and the largest |d| after it.
+std::array<double, 2> ImplicitMomentum::symmetric_sweep(const std::vector<double>& diag, const std::vector<double>& r,
+                                                        std::vector<double>& d, double* scratch) const {
+  const int ni = mesh_->ni, nc = mesh_->cells();
+  double change = 0;
+  for (int i = 0; i < ni; ++i) change = std::max(change, relax_line(i, diag, r, d, scratch));
+  for (int i = ni - 1; i >= 0; --i) change = std::max(change, relax_line(i, diag, r, d, scratch));
+  double size = 0;
+  for (int c = 0; c < nc; ++c) size = std::max(size, std::abs(d[c]));
+  return {change, size};
 }
 
 ImplicitSolveReport ImplicitMomentum::solve(const std::vector<double>& ru, const std::vector<double>& rv,
                                             std::vector<double>& du, std::vector<double>& dv, double tolerance,
                                             int max_sweeps) const {
-  const int ni = mesh_->ni, nc = mesh_->cells();
+  const int nc = mesh_->cells(), nj = mesh_->nj;
   du.assign(nc, 0.0), dv.assign(nc, 0.0);
   ImplicitSolveReport report;
-  scratch_.resize(4 * mesh_->nj);
+  scratch_.resize(4 * nj);
   // Symmetric line sweeps (i forward, then backward): a first-order upwind
   // operator is solved exactly by one sweep along the flow, and the flow
-  // around the canopy runs both ways in i.
-  while (report.sweeps < max_sweeps) {
-    double change = 0;
-    for (int i = 0; i < ni; ++i) change = std::max(change, relax_line(i, ru, rv, du, dv));
-    for (int i = ni - 1; i >= 0; --i) change = std::max(change, relax_line(i, ru, rv, du, dv));
-    report.sweeps += 2;
-    double size = 0;
-    for (int c = 0; c < nc; ++c) size = std::max(size, std::max(std::abs(du[c]), std::abs(dv[c])));
-    report.change = size > 0 ? change / size : 0.0;
-    if (report.change <= tolerance) break;
+  // around the canopy runs both ways in i. The components go on two threads
+  // when there are two: the same sweeps, the same bits, and both stop at the
+  // same sweep (the test takes the largest change and size of either, and a
+  // maximum does not depend on the order it is taken in).
+  std::array<double, 2> sweep_u{}, sweep_v{};
+  const int threads = std::min(2, compute_threads());
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+    const bool both = omp_get_num_threads() == 1;
+    const bool takes_u = both || omp_get_thread_num() == 0, takes_v = both || omp_get_thread_num() == 1;
+    for (;;) {
+      if (takes_u) sweep_u = symmetric_sweep(diag_u_, ru, du, scratch_.data());
+      if (takes_v) sweep_v = symmetric_sweep(diag_v_, rv, dv, scratch_.data() + 2 * nj);
+#pragma omp barrier
+      const double change = std::max(sweep_u[0], sweep_v[0]), size = std::max(sweep_u[1], sweep_v[1]);
+      const double relative = size > 0 ? change / size : 0.0;
+      const int sweeps = report.sweeps + 2;
+#pragma omp barrier
+#pragma omp single
+      report.sweeps = sweeps, report.change = relative;
+      if (relative <= tolerance || sweeps >= max_sweeps) break;
+    }
   }
   return report;
 }

@@ -1,16 +1,47 @@
 // Geometric multigrid V-cycle and preconditioned CG, see multigrid.hpp.
 #include "multigrid.hpp"
 
+#include "cosim/threads.hpp"
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace cosim::flow {
 
+// The loops below marked `omp for` are shared out among the threads of the
+// V-cycle's parallel region (precondition()) or of the CG's (solve_cg());
+// called outside one they run serially. Each iteration writes its own cells
+// and sums in the serial order, so a V-cycle gives the same bits on any
+// number of threads; only the CG's dot products (dot()) sum in another order
+// on more than one thread.
+
 void Multigrid::Level::gather_links(const std::vector<double>& x) {
   const int n = ni * nj;
-  link_rhs.assign(n, 0.0);
-  for (int c = 0; c < n; ++c)
-    for (int l = link_start[c]; l < link_start[c + 1]; ++l) link_rhs[c] += link_k[l] * x[link_cell[l]];
+#pragma omp for schedule(static)
+  for (int c = 0; c < n; ++c) {
+    double s = 0.0;
+    for (int l = link_start[c]; l < link_start[c + 1]; ++l) s += link_k[l] * x[link_cell[l]];
+    link_rhs[c] = s;
+  }
+}
+
+// Lines colour, colour + 2, ... of `count`: interior ones in pairs, the end
+// lines (one neighbour only) alone; {line, -1} for a line alone. The lines of
+// one colour are independent, so the items are shared out among the threads.
+static std::vector<std::array<int, 2>> colour_items(int count, int colour) {
+  std::vector<std::array<int, 2>> items;
+  int k = colour;
+  while (k < count) {
+    if (k > 0 && k + 2 < count - 1) {
+      items.push_back({k, k + 2});
+      k += 4;
+    } else {
+      items.push_back({k, -1});
+      k += 2;
+    }
+  }
+  return items;
 }
 
 double Multigrid::Level::link_diag(int c) const {
@@ -38,22 +69,31 @@ void Multigrid::set_links(Level& L, const std::vector<PressureLink>& links) {
     for (const auto& p : by_cell[c]) L.link_cell.push_back(p.first), L.link_k.push_back(p.second);
     L.link_start[c + 1] = static_cast<int>(L.link_cell.size());
   }
+  if (L.has_links()) L.link_rhs.assign(n, 0.0);
 }
 
 void Multigrid::add_links(const Level& L, const std::vector<double>& x, std::vector<double>& y) {
   if (!L.has_links()) return;
   const int n = L.ni * L.nj;
+#pragma omp for schedule(static)
   for (int c = 0; c < n; ++c)
     for (int l = L.link_start[c]; l < L.link_start[c + 1]; ++l) y[c] -= L.link_k[l] * x[L.link_cell[l]];
 }
 
 // The CG operator: level 0 and, when the levels do not carry them, the links.
 void Multigrid::apply_operator(const std::vector<double>& x, std::vector<double>& y) const {
-  apply(0, x, y);
-  if (links_in_levels_ || !operator_links_.has_links()) return;
-  const int n = static_cast<int>(x.size());
-  for (int c = 0; c < n; ++c) y[c] += operator_links_.link_diag(c) * x[c];
-  add_links(operator_links_, x, y);
+  y.resize(x.size());
+  const int threads = compute_threads();
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+    apply(0, x, y);
+    if (!links_in_levels_ && operator_links_.has_links()) {
+      const int n = static_cast<int>(x.size());
+#pragma omp for schedule(static)
+      for (int c = 0; c < n; ++c) y[c] += operator_links_.link_diag(c) * x[c];
+      add_links(operator_links_, x, y);
+    }
+  }
 }
 
 void Multigrid::set_operator(const FvMesh& m, const std::vector<PressureLink>& links, bool links_in_preconditioner) {
@@ -124,6 +164,8 @@ void Multigrid::build_hierarchy() {
     int n = L.ni * L.nj;
     L.x.assign(n, 0), L.b.assign(n, 0), L.r.assign(n, 0);
     factor_lines(L);
+    for (int colour = 0; colour < 2; ++colour)
+      L.eta_items[colour] = colour_items(L.ni, colour), L.xi_items[colour] = colour_items(L.nj, colour);
     if (k + 1 < levels_.size()) {  // the nearer neighbour of each fine line's parent (mirrored at the ends)
       const Level& C = levels_[k + 1];
       L.near_i.resize(L.ni), L.near_j.resize(L.nj);
@@ -151,8 +193,9 @@ void Multigrid::build_hierarchy() {
 void Multigrid::apply(int level, const std::vector<double>& x, std::vector<double>& y) const {
   const Level& L = levels_[level];
   const int ni = L.ni, nj = L.nj;
-  y.resize(ni * nj);
-  // Row by row, the neighbours' terms in the order W, E, S, N for every cell.
+  // Row by row, the neighbours' terms in the order W, E, S, N for every cell
+  // (y has the level's size: the callers size it outside the parallel region).
+#pragma omp for schedule(static)
   for (int i = 0; i < ni; ++i) {
     const int o = i * nj;
     const double* xc = x.data() + o;
@@ -302,39 +345,39 @@ void Multigrid::line_i_pair(Level& L, int j, int k) {
   }
 }
 
-// Lines colour, colour + 2, ... of `count`: interior ones in pairs, the end
-// lines (one neighbour only) alone.
-template <class Single, class Pair>
-static void sweep_colour(int count, int colour, Single single, Pair pair) {
-  int k = colour;
-  while (k < count) {
-    if (k > 0 && k + 2 < count - 1) {
-      pair(k, k + 2);
-      k += 4;
-    } else {
-      single(k);
-      k += 2;
-    }
-  }
-}
-
 // With links: their terms from the iterate before the colour, every line alone.
 void Multigrid::eta_lines(Level& L, int colour) {
   if (L.has_links()) {
     L.gather_links(L.x);
-    for (int i = colour; i < L.ni; i += 2) line_j(L, i);
+    const int lines = (L.ni - colour + 1) / 2;
+#pragma omp for schedule(static)
+    for (int n = 0; n < lines; ++n) line_j(L, colour + 2 * n);
     return;
   }
-  sweep_colour(L.ni, colour, [&](int i) { line_j(L, i); }, [&](int i, int k) { line_j_pair(L, i, k); });
+  const std::vector<std::array<int, 2>>& items = L.eta_items[colour];
+  const int count = static_cast<int>(items.size());
+#pragma omp for schedule(static)
+  for (int n = 0; n < count; ++n) {
+    if (items[n][1] < 0) line_j(L, items[n][0]);
+    else line_j_pair(L, items[n][0], items[n][1]);
+  }
 }
 
 void Multigrid::xi_lines(Level& L, int colour) {
   if (L.has_links()) {
     L.gather_links(L.x);
-    for (int j = colour; j < L.nj; j += 2) line_i(L, j);
+    const int lines = (L.nj - colour + 1) / 2;
+#pragma omp for schedule(static)
+    for (int n = 0; n < lines; ++n) line_i(L, colour + 2 * n);
     return;
   }
-  sweep_colour(L.nj, colour, [&](int j) { line_i(L, j); }, [&](int j, int k) { line_i_pair(L, j, k); });
+  const std::vector<std::array<int, 2>>& items = L.xi_items[colour];
+  const int count = static_cast<int>(items.size());
+#pragma omp for schedule(static)
+  for (int n = 0; n < count; ++n) {
+    if (items[n][1] < 0) line_i(L, items[n][0]);
+    else line_i_pair(L, items[n][0], items[n][1]);
+  }
 }
 
 // Zebra line Gauss-Seidel: eta lines (even, odd colour), then xi lines; the
@@ -354,30 +397,47 @@ void Multigrid::smooth(int level, bool forward) {
 void Multigrid::vcycle(int level) {
   Level& F = levels_[level];
   if (level + 1 == static_cast<int>(levels_.size())) {
-    Eigen::Map<const Eigen::VectorXd> b(F.b.data(), F.b.size());
-    Eigen::Map<Eigen::VectorXd>(F.x.data(), F.x.size()) = coarsest_.solve(b);
+#pragma omp single
+    {
+      Eigen::Map<const Eigen::VectorXd> b(F.b.data(), F.b.size());
+      Eigen::Map<Eigen::VectorXd>(F.x.data(), F.x.size()) = coarsest_.solve(b);
+    }
     return;
   }
   smooth(level, true);
   apply(level, F.x, F.r);
-  for (std::size_t c = 0; c < F.r.size(); ++c) F.r[c] = F.b[c] - F.r[c];
+  const int n = static_cast<int>(F.r.size());
+#pragma omp for schedule(static)
+  for (int c = 0; c < n; ++c) F.r[c] = F.b[c] - F.r[c];
   Level& C = levels_[level + 1];
   // Bilinear weights of fine cell (i, j): 9/16 on its parent (I, J), 3/16 on
-  // the parents (I2, J) and (I, J2) nearer to it, 1/16 on (I2, J2).
+  // the parents (I2, J) and (I, J2) nearer to it, 1/16 on (I2, J2). Gathered
+  // by coarse line I from the fine lines whose parent or nearer parent it is,
+  // in the order of the fine lines, so each coarse value sums the same terms
+  // in the same order as the scatter over the fine lines would.
   constexpr double w_parent = 9.0 / 16, w_side = 3.0 / 16, w_corner = 1.0 / 16;
-  std::fill(C.b.begin(), C.b.end(), 0.0);
-  for (int i = 0; i < F.ni; ++i) {
-    double* b_parent = C.b.data() + (i / 2) * C.nj;
-    double* b_near = C.b.data() + F.near_i[i] * C.nj;
-    const double* r = F.r.data() + i * F.nj;
-    for (int j = 0; j < F.nj; ++j) {
-      const int J = j / 2, J2 = F.near_j[j];
-      b_parent[J] += w_parent * r[j], b_near[J] += w_side * r[j], b_parent[J2] += w_side * r[j];
-      b_near[J2] += w_corner * r[j];
+#pragma omp for schedule(static)
+  for (int I = 0; I < C.ni; ++I) {
+    double* b = C.b.data() + I * C.nj;
+    std::fill(b, b + C.nj, 0.0);
+    for (int i = std::max(0, 2 * I - 2); i <= std::min(F.ni - 1, 2 * I + 3); ++i) {
+      const bool parent = i / 2 == I, near = F.near_i[i] == I;
+      if (!parent && !near) continue;
+      const double* r = F.r.data() + i * F.nj;
+      for (int j = 0; j < F.nj; ++j) {
+        const int J = j / 2, J2 = F.near_j[j];
+        if (parent) b[J] += w_parent * r[j];
+        if (near) b[J] += w_side * r[j];
+        if (parent) b[J2] += w_side * r[j];
+        if (near) b[J2] += w_corner * r[j];
+      }
     }
   }
-  std::fill(C.x.begin(), C.x.end(), 0.0);
+  const int nc = static_cast<int>(C.x.size());
+#pragma omp for schedule(static)
+  for (int c = 0; c < nc; ++c) C.x[c] = 0.0;
   vcycle(level + 1);
+#pragma omp for schedule(static)
   for (int i = 0; i < F.ni; ++i) {
     const double* x_parent = C.x.data() + (i / 2) * C.nj;
     const double* x_near = C.x.data() + F.near_i[i] * C.nj;
@@ -392,23 +452,48 @@ void Multigrid::vcycle(int level) {
   smooth(level, false);
 }
 
+// One V-cycle in one parallel region: the loops of the levels share its threads.
 void Multigrid::precondition(const std::vector<double>& r, std::vector<double>& z) {
   Level& L = levels_[0];
-  L.b = r;
-  std::fill(L.x.begin(), L.x.end(), 0.0);
-  vcycle(0);
-  z = L.x;
+  const int n = static_cast<int>(r.size()), threads = compute_threads();
+  z.resize(n);
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+#pragma omp for schedule(static)
+    for (int c = 0; c < n; ++c) L.b[c] = r[c], L.x[c] = 0.0;
+    vcycle(0);
+#pragma omp for schedule(static)
+    for (int c = 0; c < n; ++c) z[c] = L.x[c];
+  }
+}
+
+// p . q: on one thread the plain sum in index order; on more, fixed blocks
+// summed in block order, so that the result does not depend on how many.
+double Multigrid::dot(const std::vector<double>& p, const std::vector<double>& q) {
+  const int n = static_cast<int>(p.size()), threads = compute_threads();
+  if (threads == 1) {
+    double s = 0;
+    for (int k = 0; k < n; ++k) s += p[k] * q[k];
+    return s;
+  }
+  constexpr int block = 1024;
+  const int blocks = (n + block - 1) / block;
+  dot_blocks_.resize(blocks);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (int b = 0; b < blocks; ++b) {
+    double s = 0;
+    for (int k = b * block; k < std::min(n, (b + 1) * block); ++k) s += p[k] * q[k];
+    dot_blocks_[b] = s;
+  }
+  double s = 0;
+  for (double v : dot_blocks_) s += v;
+  return s;
 }
 
 PressureSolveReport Multigrid::solve_cg(const std::vector<double>& b, std::vector<double>& x, double reference,
                                         double tolerance, int max_iterations) {
   const std::size_t n = b.size();
   PressureSolveReport rep;
-  auto dot = [n](const std::vector<double>& p, const std::vector<double>& q) {
-    double s = 0;
-    for (std::size_t k = 0; k < n; ++k) s += p[k] * q[k];
-    return s;
-  };
   if (!(reference > 0)) reference = std::max(std::sqrt(dot(b, b)), 1e-300);
   apply_operator(x, cg_r_);
   for (std::size_t k = 0; k < n; ++k) cg_r_[k] = b[k] - cg_r_[k];

@@ -27,6 +27,8 @@
 
 #include <Eigen/Dense>
 
+#include <array>
+
 #include <vector>
 
 namespace cosim::flow {
@@ -35,6 +37,9 @@ class Multigrid {
  public:
   void set_operator(const FvMesh& mesh, const std::vector<PressureLink>& links = {},
                     bool links_in_preconditioner = true);
+  // Runs on compute_threads() threads (cosim/threads.hpp): the V-cycle and the
+  // operator give the same bits on any number; the dot products sum in fixed
+  // blocks on more than one, so the CG's iterates then differ in rounding only.
   PressureSolveReport solve_cg(const std::vector<double>& b, std::vector<double>& x, double reference,
                                double tolerance, int max_iterations);
   // One V-cycle from x = 0: z ~ A^-1 r.
@@ -53,6 +58,8 @@ class Multigrid {
     // Transfer to the next coarser level: the parent of fine line i is i / 2, and
     // near_i[i] the parent line nearer to it on the other side (j likewise).
     std::vector<int> near_i, near_j;
+    // The lines of each colour as the smoother takes them: pairs {i, k} and single lines {i, -1}.
+    std::vector<std::array<int, 2>> eta_items[2], xi_items[2];
     // Links by cell (compressed rows: partners of cell c are link_cell[link_start[c] .. link_start[c+1]]).
     std::vector<int> link_start, link_cell;
     std::vector<double> link_k, link_rhs;
@@ -81,6 +88,8 @@ class Multigrid {
   bool links_in_levels_ = true;  // the links of the CG operator (level 0), whether or not the levels carry them
   Eigen::LDLT<Eigen::MatrixXd> coarsest_;
   std::vector<double> cg_r_, cg_z_, cg_p_, cg_q_;
+  std::vector<double> dot_blocks_;  // the partial sums of dot() on more than one thread
+  double dot(const std::vector<double>& p, const std::vector<double>& q);
 };
 
 }  // namespace cosim::flow

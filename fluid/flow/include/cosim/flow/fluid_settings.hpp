@@ -26,6 +26,7 @@ struct FluidSettings {
   grid::GridSettings grid;                     // "grid" section (docs/grid.md)
   bool polar_grid = false;                     // "grid_generator": "elliptic" | "polar" (solid bodies)
   PorousLaw porosity;                          // "porosity" section (thin shell); absent or rated flow 0: solid
+  int threads = 1;                             // "threads": kernel threads, 0 = all available (cosim/threads.hpp)
 };
 
 // Reads and validates the "fluid" section (every error names its JSON path).

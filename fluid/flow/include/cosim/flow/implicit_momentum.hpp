@@ -18,6 +18,7 @@
 
 #include "cosim/flow/fv_mesh.hpp"
 
+#include <array>
 #include <vector>
 
 namespace cosim::flow {
@@ -32,20 +33,23 @@ class ImplicitMomentum {
   // Assembles V_new - dt J for the relative fluxes of this step [m^3/s per radian].
   void assemble(const FvMesh& mesh, double nu, double dt, const std::vector<double>& relative_flux);
   // Solves for both velocity increments; ru, rv are the right-hand sides
-  // [m^4/s per radian], du, dv start from zero.
+  // [m^4/s per radian], du, dv start from zero. The two components on two
+  // threads when compute_threads() > 1 (cosim/threads.hpp), with the same bits.
   ImplicitSolveReport solve(const std::vector<double>& ru, const std::vector<double>& rv, std::vector<double>& du,
                             std::vector<double>& dv, double tolerance, int max_sweeps) const;
 
  private:
-  double relax_line(int i, const std::vector<double>& ru, const std::vector<double>& rv, std::vector<double>& du,
-                    std::vector<double>& dv) const;
+  double relax_line(int i, const std::vector<double>& diag, const std::vector<double>& r, std::vector<double>& d,
+                    double* scratch) const;
+  std::array<double, 2> symmetric_sweep(const std::vector<double>& diag, const std::vector<double>& r,
+                                        std::vector<double>& d, double* scratch) const;
 
   const FvMesh* mesh_ = nullptr;  // the mesh of the last assemble()
   std::vector<double> diag_u_, diag_v_;  // the radial diagonal carries the hoop term as well
   // Per face: the weight of the plus cell in the minus cell's row (to_minus) and
   // of the minus cell in the plus cell's row (to_plus), both >= 0.
   std::vector<double> to_minus_, to_plus_;
-  mutable std::vector<double> scratch_;  // Thomas factors and solution of one line
+  mutable std::vector<double> scratch_;  // Thomas factors and solution of one line, per component
 };
 
 }  // namespace cosim::flow
