@@ -2,6 +2,7 @@
 #include "sweep.hpp"
 
 #include "cosim/interrupt.hpp"
+#include "cosim/threads.hpp"
 #include "processes.hpp"
 
 #include <signal.h>
@@ -246,6 +247,11 @@ int default_sweep_jobs() {
   return std::max(1, static_cast<int>(cores / 2));
 }
 
+std::map<std::string, std::string> sweep_point_environment(int jobs) {
+  if (std::getenv("OMP_NUM_THREADS")) return {};  // the user's own budget, inherited
+  return {{"OMP_NUM_THREADS", std::to_string(std::max(1, available_cores() / std::max(1, jobs)))}};
+}
+
 namespace {
 
 // Creates DIR with its sweep.json and the points' records; returns the points
@@ -307,6 +313,8 @@ int run_sweep(const SweepPlan& plan, const std::string& out_dir, int jobs, const
   std::cout << "sweep: " << plan.points.size() << " points into " << out_dir << ", " << skipped
             << " already done, " << pending.size() << " to run, " << jobs << " at a time" << std::endl;
 
+  // The threads of each point's participants: the cores shared out among the jobs.
+  const std::map<std::string, std::string> point_environment = sweep_point_environment(jobs);
   const Clock::time_point start = Clock::now();
   std::vector<Job> running;
   std::size_t next = 0;
@@ -356,7 +364,7 @@ int run_sweep(const SweepPlan& plan, const std::string& out_dir, int jobs, const
       Job j;
       j.point = &p;
       j.started = Clock::now();
-      j.pid = spawn(argv, {}, out_dir + "/" + p.name + ".log");
+      j.pid = spawn(argv, point_environment, out_dir + "/" + p.name + ".log");
       running.push_back(j);
       changed = true;
     }

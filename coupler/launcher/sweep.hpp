@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -79,5 +80,11 @@ int submit_sweep_to_slurm(const SweepPlan& plan, const std::string& out_dir, con
 
 // Default for --jobs: half the cores (each run is two processes), at least 1.
 int default_sweep_jobs();
+
+// The environment of a local sweep's points: OMP_NUM_THREADS = the available
+// cores / jobs (at least 1), so that `jobs` runs at once, each with its
+// participants' compute threads (fluid.threads) capped by it, never ask for
+// more threads than there are cores; nothing when the user set OMP_NUM_THREADS.
+std::map<std::string, std::string> sweep_point_environment(int jobs);
 
 }  // namespace cosim::launcher

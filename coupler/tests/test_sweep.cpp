@@ -2,11 +2,14 @@
 // of a zip, ranges with both ends, and sweep-file errors that name their path.
 #include "sweep.hpp"
 
+#include "cosim/threads.hpp"
+
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -91,4 +94,22 @@ TEST(Sweep, ErrorsNameTheirPath) {
   EXPECT_EQ(error_path(R"({"base_case": "base.json", "parameters": [{"path": "run.t_end_s", "values": [1]},
                            {"path": "run.t_end_s", "values": [2]}]})"),
             "parameters.1.path");
+}
+
+// The points of a local sweep share the cores: OMP_NUM_THREADS = cores / jobs
+// caps each run's compute threads, unless the user gave their own.
+TEST(Sweep, PointsShareTheCoresThroughOmpNumThreads) {
+  const char* had = std::getenv("OMP_NUM_THREADS");
+  const std::string saved = had ? had : "";
+  ::unsetenv("OMP_NUM_THREADS");
+  const int cores = cosim::available_cores();
+  EXPECT_EQ(cosim::launcher::sweep_point_environment(1).at("OMP_NUM_THREADS"), std::to_string(cores));
+  EXPECT_EQ(cosim::launcher::sweep_point_environment(cores + 1).at("OMP_NUM_THREADS"), "1");
+  for (int jobs = 1; jobs <= 4; ++jobs)
+    EXPECT_LE(jobs * std::stoi(cosim::launcher::sweep_point_environment(jobs).at("OMP_NUM_THREADS")),
+              std::max(cores, jobs));
+  ::setenv("OMP_NUM_THREADS", "3", 1);
+  EXPECT_TRUE(cosim::launcher::sweep_point_environment(2).empty());
+  if (had) ::setenv("OMP_NUM_THREADS", saved.c_str(), 1);
+  else ::unsetenv("OMP_NUM_THREADS");
 }

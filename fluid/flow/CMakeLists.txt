@@ -27,7 +27,8 @@ if(COSIM_BUILD_TESTS)
     tests/test_poiseuille.cpp
     tests/test_manufactured.cpp
     tests/test_implicit_momentum.cpp
-    tests/test_porous_wall.cpp)
+    tests/test_porous_wall.cpp
+    tests/test_threads.cpp)
   target_link_libraries(flow_tests PRIVATE cosim_flow cosim_grid GTest::gtest_main)
   gtest_discover_tests(flow_tests DISCOVERY_TIMEOUT 60)
 endif()

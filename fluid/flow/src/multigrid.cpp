@@ -3,6 +3,8 @@
 
 #include "cosim/threads.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -394,8 +396,21 @@ void Multigrid::smooth(int level, bool forward) {
   }
 }
 
+// Levels of fewer cells run on one thread (the others wait for it at the end
+// of the `single`): their lines are too short to pay for the barriers after
+// every colour. Its own one-thread region makes the loops below run serially.
+constexpr int kThreadedCells = 2000;
+
 void Multigrid::vcycle(int level) {
   Level& F = levels_[level];
+  if (level > 0 && F.ni * F.nj < kThreadedCells && omp_get_num_threads() > 1) {
+#pragma omp single
+    {
+#pragma omp parallel num_threads(1)
+      vcycle(level);
+    }
+    return;
+  }
   if (level + 1 == static_cast<int>(levels_.size())) {
 #pragma omp single
     {

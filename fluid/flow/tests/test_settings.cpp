@@ -145,3 +145,14 @@ TEST(FluidSettings, SnapshotEveryGivesEvenlySpacedTimesMergedWithTheList) {
   EXPECT_EQ(error_path(R"("snapshot_every_s": 0)"), "fluid.snapshot_every_s");
   EXPECT_EQ(error_path(R"("snapshot_every_s": -1)"), "fluid.snapshot_every_s");
 }
+
+// "threads": 1 by default (the serial solver bit for bit), 0 = all available
+// cores, a count otherwise; a negative or fractional count names the key.
+TEST(FluidSettings, ThreadsDefaultToOneAndNameTheKey) {
+  EXPECT_EQ(parse("").threads, 1);
+  EXPECT_EQ(parse(R"("threads": 0)").threads, 0);
+  EXPECT_EQ(parse(R"("threads": 2)").threads, 2);
+  EXPECT_EQ(error_path(R"("threads": -1)"), "fluid.threads");
+  EXPECT_EQ(error_path(R"("threads": 1.5)"), "fluid.threads");
+  EXPECT_EQ(error_path(R"("threads": "all")"), "fluid.threads");
+}
