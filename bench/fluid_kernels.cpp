@@ -24,6 +24,7 @@
 #include "cosim/grid/c_grid.hpp"
 #include "cosim/shape_sequence.hpp"
 #include "cosim/threads.hpp"
+#include "shape_frames.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -35,21 +36,9 @@
 #include <vector>
 
 using namespace cosim;
+using cosim::bench::shape_at;
 
 namespace {
-
-Meridian shape_at(const ShapeSequence& s, double t, double& payload) {
-  std::size_t f = 0;
-  while (f + 2 < s.frames() && s.time[f + 1] <= t) ++f;
-  const double w = std::clamp((t - s.time[f]) / (s.time[f + 1] - s.time[f]), 0.0, 1.0);
-  Meridian m;
-  for (std::size_t n = 0; n < s.nodes(); ++n) {
-    m.r.push_back((1 - w) * s.x[f][n] + w * s.x[f + 1][n]);
-    m.y.push_back((1 - w) * s.y[f][n] + w * s.y[f + 1][n]);
-  }
-  payload = s.payload_position.empty() ? 0.0 : (1 - w) * s.payload_position[f] + w * s.payload_position[f + 1];
-  return m;
-}
 
 struct Timing {
   double median_ms = 0, fastest_ms = 0;

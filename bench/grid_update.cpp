@@ -13,6 +13,7 @@
 // Usage: grid_update_bench [SHAPES.h5] [steps at 70x60, default 200] [levels, default 3]
 #include "cosim/grid/c_grid.hpp"
 #include "cosim/shape_sequence.hpp"
+#include "shape_frames.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -22,25 +23,7 @@
 
 using namespace cosim;
 using namespace cosim::grid;
-
-namespace {
-
-Meridian shape_at(const ShapeSequence& s, double t, double& payload) {
-  std::size_t f = 0;
-  while (f + 2 < s.frames() && s.time[f + 1] <= t) ++f;
-  const double w = std::clamp((t - s.time[f]) / (s.time[f + 1] - s.time[f]), 0.0, 1.0);
-  Meridian m;
-  for (std::size_t n = 0; n < s.nodes(); ++n) {
-    m.r.push_back((1 - w) * s.x[f][n] + w * s.x[f + 1][n]);
-    m.y.push_back((1 - w) * s.y[f][n] + w * s.y[f + 1][n]);
-  }
-  payload = s.payload_position.empty()
-                ? 0.0
-                : (1 - w) * s.payload_position[f] + w * s.payload_position[f + 1];
-  return m;
-}
-
-}  // namespace
+using cosim::bench::shape_at;
 
 int main(int argc, char** argv) {
   const std::string file = argc > 1 ? argv[1] : std::string(COSIM_SOURCE_DIR) + "/configs/shapes/c9_inflation.h5";

@@ -347,39 +347,35 @@ void Multigrid::line_i_pair(Level& L, int j, int k) {
   }
 }
 
-// With links: their terms from the iterate before the colour, every line alone.
-void Multigrid::eta_lines(Level& L, int colour) {
+// The lines of one colour (`count` lines in all), shared out among the
+// threads. With links: their terms from the iterate before the colour, every
+// line alone; without, the colour's items (pairs and single lines).
+template <class Single, class Pair>
+static void colour_lines(Multigrid::Level& L, int count, int colour, const std::vector<std::array<int, 2>>& items,
+                         Single single, Pair pair) {
   if (L.has_links()) {
     L.gather_links(L.x);
-    const int lines = (L.ni - colour + 1) / 2;
+    const int lines = (count - colour + 1) / 2;
 #pragma omp for schedule(static)
-    for (int n = 0; n < lines; ++n) line_j(L, colour + 2 * n);
+    for (int n = 0; n < lines; ++n) single(colour + 2 * n);
     return;
   }
-  const std::vector<std::array<int, 2>>& items = L.eta_items[colour];
-  const int count = static_cast<int>(items.size());
+  const int n_items = static_cast<int>(items.size());
 #pragma omp for schedule(static)
-  for (int n = 0; n < count; ++n) {
-    if (items[n][1] < 0) line_j(L, items[n][0]);
-    else line_j_pair(L, items[n][0], items[n][1]);
+  for (int n = 0; n < n_items; ++n) {
+    if (items[n][1] < 0) single(items[n][0]);
+    else pair(items[n][0], items[n][1]);
   }
 }
 
+void Multigrid::eta_lines(Level& L, int colour) {
+  colour_lines(L, L.ni, colour, L.eta_items[colour], [&](int i) { line_j(L, i); },
+               [&](int i, int k) { line_j_pair(L, i, k); });
+}
+
 void Multigrid::xi_lines(Level& L, int colour) {
-  if (L.has_links()) {
-    L.gather_links(L.x);
-    const int lines = (L.nj - colour + 1) / 2;
-#pragma omp for schedule(static)
-    for (int n = 0; n < lines; ++n) line_i(L, colour + 2 * n);
-    return;
-  }
-  const std::vector<std::array<int, 2>>& items = L.xi_items[colour];
-  const int count = static_cast<int>(items.size());
-#pragma omp for schedule(static)
-  for (int n = 0; n < count; ++n) {
-    if (items[n][1] < 0) line_i(L, items[n][0]);
-    else line_i_pair(L, items[n][0], items[n][1]);
-  }
+  colour_lines(L, L.nj, colour, L.xi_items[colour], [&](int j) { line_i(L, j); },
+               [&](int j, int k) { line_i_pair(L, j, k); });
 }
 
 // Zebra line Gauss-Seidel: eta lines (even, odd colour), then xi lines; the

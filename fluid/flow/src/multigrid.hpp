@@ -47,7 +47,7 @@ class Multigrid {
   void apply(const std::vector<double>& x, std::vector<double>& y) const { apply_operator(x, y); }
   int levels() const { return static_cast<int>(levels_.size()); }
 
- private:
+ // The hierarchy's levels (public for the smoother's helpers in multigrid.cpp).
   struct Level {
     int ni = 0, nj = 0;
     std::vector<double> axi, aeta, diag;  // xi faces (ni+1)*nj, eta faces ni*(nj+1), cells
@@ -68,6 +68,8 @@ class Multigrid {
     // The sum of k x_partner into link_rhs.
     void gather_links(const std::vector<double>& x);
   };
+
+ private:
   static void set_links(Level& L, const std::vector<PressureLink>& links);
   void build_hierarchy();
   void apply(int level, const std::vector<double>& x, std::vector<double>& y) const;
