@@ -18,6 +18,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -367,6 +368,11 @@ int launch(const CaseSummary& c, const LaunchOptions& o) {
   // CURVE key pair of this run and the peer's public key (in its environment,
   // which only this user can read), and the fluid admits only the structure's.
   std::map<std::string, std::string> fluid_env = env, structure_env = env;
+  // OpenMP threads (fluid.threads > 1) that sleep when idle instead of spinning:
+  // a spinning thread at a barrier holds a core that the thread it waits for, the
+  // peer's solver or another job needs (docs/fluid.md, "Threads"). The user's own
+  // OMP_WAIT_POLICY is inherited.
+  if (!std::getenv("OMP_WAIT_POLICY")) fluid_env["OMP_WAIT_POLICY"] = structure_env["OMP_WAIT_POLICY"] = "passive";
   const bool curve = c.coupling.transport == "tcp" && c.coupling.curve;
   if (curve) {
     if (!zmq_has("curve")) throw std::runtime_error("coupling.curve: this libzmq has no CURVE support (set it false)");
