@@ -8,11 +8,13 @@
 #include "cosim/geometry.hpp"
 #include "cosim/recorder.hpp"
 #include "cosim/run_settings.hpp"
+#include "cosim/threads.hpp"
 #include "cosim/grid/c_grid.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 using namespace cosim;
@@ -85,8 +87,9 @@ TEST(FluidCheckpoint, ImplicitPredictorRepeatsBitForBit) { check_repeats(flow::P
 
 // The same through the fluid participant (grid, flow, surface loads), driven as
 // the implicit scheme drives it; with a porous canopy the last through-flow
-// (the next step's linearisation) is part of the state.
-static void check_participant_repeats(bool porous) {
+// (the next step's linearisation) is part of the state. On two threads
+// (fluid.threads) as on one: the blocked sums do not depend on the timing.
+static void check_participant_repeats(bool porous, int threads = 1) {
   nlohmann::json doc = {
       {"run", {{"t_end_s", 0.01}, {"dt_max_s", 2e-4}}},
       {"fluid",
@@ -95,10 +98,12 @@ static void check_participant_repeats(bool porous) {
         {"grid", {{"cells_around", 40}, {"cells_out", 30}, {"first_cell_m", 0.02}, {"far_field_radius_m", 20}}}}}};
   if (porous)
     doc["fluid"]["porosity"] = {{"law", "quadratic"}, {"rated_flow_m_per_s", 0.508}, {"quadratic_fraction", 0.5}};
+  if (threads != 1) doc["fluid"]["threads"] = threads;
   const Config config = Config::from_json(doc);
   ParticipantAir air(CaseAir::parse(config));
   auto fluid = flow::make_fluid_adapter(config.section("fluid"), RunSettings::parse(config.section("run")), air);
-  const std::string file = ::testing::TempDir() + (porous ? "fluid_checkpoint_porous.h5" : "fluid_checkpoint.h5");
+  const std::string file = ::testing::TempDir() + (porous ? "fluid_checkpoint_porous" : "fluid_checkpoint") +
+                           std::to_string(threads) + ".h5";
   Recorder recorder(file, 10);
   const double dt = 2e-4;
   auto state = [&](int n, double speed = -2.0) {
@@ -131,3 +136,8 @@ static void check_participant_repeats(bool porous) {
 
 TEST(FluidCheckpoint, ParticipantRepeatsItsLoadsBitForBit) { check_participant_repeats(false); }
 TEST(FluidCheckpoint, PorousParticipantRepeatsItsLoadsBitForBit) { check_participant_repeats(true); }
+TEST(FluidCheckpoint, PorousParticipantOnTwoThreadsRepeatsItsLoadsBitForBit) {
+  check_participant_repeats(true, 2);
+  EXPECT_EQ(compute_threads(), 2);  // the adapter took fluid.threads
+  set_compute_threads(1);
+}
