@@ -30,6 +30,8 @@ endif()
 add_library(lapacke::lapacke UNKNOWN IMPORTED)
 set_target_properties(lapacke::lapacke PROPERTIES IMPORTED_LOCATION ${LAPACKE_LIBRARY}
                       INTERFACE_INCLUDE_DIRECTORIES ${LAPACKE_INCLUDE_DIR})
+# The fluid's kernels share their loops among threads (fluid.threads, docs/fluid.md).
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 if(COSIM_BUILD_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()

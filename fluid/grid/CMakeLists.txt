@@ -14,7 +14,8 @@ add_library(cosim_grid
   src/grid_file.cpp
   src/grid_archive.cpp)
 target_include_directories(cosim_grid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(cosim_grid PUBLIC cosim_common PRIVATE hdf5::hdf5 lapacke::lapacke)
+target_link_libraries(cosim_grid PUBLIC cosim_common PRIVATE hdf5::hdf5 lapacke::lapacke OpenMP::OpenMP_CXX)
+target_compile_definitions(cosim_grid PRIVATE EIGEN_DONT_PARALLELIZE)  # the threads are fluid.threads
 
 add_executable(cgrid cgrid.cpp)
 target_link_libraries(cgrid PRIVATE cosim_grid cosim_common)
