@@ -7,10 +7,12 @@ add_library(cosim_flow
   src/gradients.cpp
   src/momentum.cpp
   src/implicit_momentum.cpp
+  src/time_scheme.cpp
   src/projection.cpp
   src/porous_wall.cpp
   src/multigrid.cpp
   src/pressure_solver.cpp
+  src/nonorthogonal_pressure.cpp
   src/divergence_guard.cpp
   src/ale_solver.cpp)
 # StructuredGrid (a header-only struct) is the one type shared with the grid library.
@@ -25,6 +27,7 @@ if(COSIM_BUILD_TESTS)
     tests/test_poiseuille.cpp
     tests/test_manufactured.cpp
     tests/test_implicit_momentum.cpp
+    tests/test_stokes_plate.cpp
     tests/test_porous_wall.cpp)
   target_link_libraries(flow_tests PRIVATE cosim_flow cosim_grid GTest::gtest_main)
   gtest_discover_tests(flow_tests DISCOVERY_TIMEOUT 60)

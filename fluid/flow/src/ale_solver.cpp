@@ -16,6 +16,8 @@ namespace cosim::flow {
 AleFlowSolver::AleFlowSolver(const StructuredGrid& grid, Geometry geometry, const FlowProperties& props)
     : geometry_(geometry), props_(props), grid_(grid), mesh_(build_mesh(grid, geometry)),
       pressure_solver_(props.pressure) {
+  if (props.time_scheme == TimeScheme::Bdf2 && props.predictor != Predictor::Implicit)
+    throw std::invalid_argument("AleFlowSolver: the BDF2 time scheme needs the implicit predictor");
   bc_.resize(mesh_);
   const int nc = mesh_.cells();
   u_.assign(nc, 0), v_.assign(nc, 0), p_.assign(nc, 0), q_.assign(nc, 0), gpx_.assign(nc, 0), gpy_.assign(nc, 0);
@@ -26,6 +28,7 @@ void AleFlowSolver::initialise(const std::vector<double>& u, const std::vector<d
   if (static_cast<int>(u.size()) != mesh_.cells() || static_cast<int>(v.size()) != mesh_.cells())
     throw std::invalid_argument("AleFlowSolver::initialise: field size differs from the cell count");
   u_ = u, v_ = v, t_ = t0;
+  previous_ = PreviousTimeLevel{};  // BDF2 starts with one Euler step
   if (baffle_.active()) baffle_.reset(mesh_, bc_);  // the initial projection treats the fabric as solid
   std::fill(p_.begin(), p_.end(), 0.0);
   std::fill(gpx_.begin(), gpx_.end(), 0.0), std::fill(gpy_.begin(), gpy_.end(), 0.0);
@@ -38,6 +41,13 @@ void AleFlowSolver::initialise(const std::vector<double>& u, const std::vector<d
   StepReport r;
   std::vector<double> q(mesh_.cells(), 0.0);
   project(0.0, q, r);
+}
+
+void AleFlowSolver::set_pressure(const std::vector<double>& p) {
+  if (static_cast<int>(p.size()) != mesh_.cells())
+    throw std::invalid_argument("AleFlowSolver::set_pressure: field size differs from the cell count");
+  p_ = p;
+  pressure_gradient();
 }
 
 std::vector<double> AleFlowSolver::initial_wall_fluxes() const {
@@ -69,13 +79,14 @@ void AleFlowSolver::move_grid(const StructuredGrid& next) {
 AleFlowSolver::Checkpoint AleFlowSolver::checkpoint() {
   operator_current_ = false;
   return Checkpoint{grid_, next_, moved_, mesh_, bc_, u_, v_, p_, flux_, grid_flux_, q_, gpx_, gpy_, t_, step_,
-                    baffle_.state()};
+                    baffle_.state(), previous_};
 }
 
 void AleFlowSolver::restore(const Checkpoint& c) {
   grid_ = c.grid, next_ = c.next, moved_ = c.moved, mesh_ = c.mesh, bc_ = c.bc;
   u_ = c.u, v_ = c.v, p_ = c.p, flux_ = c.flux, grid_flux_ = c.grid_flux, q_ = c.q, gpx_ = c.gpx, gpy_ = c.gpy;
   t_ = c.t, step_ = c.step;
+  previous_ = c.previous;
   if (baffle_.active()) baffle_.restore(c.porous);
   operator_current_ = false;
 }
@@ -96,7 +107,9 @@ void AleFlowSolver::project(double dt_over_rho, std::vector<double>& q, StepRepo
     pressure_solver_.set_operator(mesh_, links);
     operator_current_ = !porous;
   }
-  PressureSolveReport pr = pressure_solver_.solve(rhs_, q, reference);
+  PressureSolveReport pr = props_.nonorthogonal_pressure
+                               ? nonorthogonal_.solve(mesh_, links, pressure_solver_, rhs_, q, reference)
+                               : pressure_solver_.solve(rhs_, q, reference);
   report.pressure_iterations = pr.iterations;
   report.pressure_residual = pr.residual;
   if (!pr.converged) {
@@ -106,6 +119,7 @@ void AleFlowSolver::project(double dt_over_rho, std::vector<double>& q, StepRepo
     throw DivergenceError(s.str(), step_ + 1, t_, -1, -1);
   }
   correct_fluxes(mesh_, q, flux_);
+  if (props_.nonorthogonal_pressure) nonorthogonal_.add_to_fluxes(mesh_, q, -1.0, flux_);
   if (porous) baffle_.correct(mesh_, q, flux_, bc_);
   correct_velocity(mesh_, q, u_, v_, faces_, gx_, gy_);
   divergence(mesh_, flux_, div_);
@@ -122,9 +136,15 @@ void AleFlowSolver::pressure_gradient() {
 StepReport AleFlowSolver::advance(double dt) {
   if (!(dt > 0) || !std::isfinite(dt)) throw std::invalid_argument("AleFlowSolver::advance: dt must be positive");
   const int nc = mesh_.cells(), nf = mesh_.faces();
+  // BDF2 (time_scheme.hpp): this step's weights, and level n kept as the next step's n-1.
+  const bool bdf2 = props_.time_scheme == TimeScheme::Bdf2;
+  const TimeWeights w = time_weights(props_.time_scheme, previous_, dt, mesh_.volume);
+  PreviousTimeLevel level;
+  if (bdf2) level = PreviousTimeLevel{true, dt, u_, v_, mesh_.volume, {}, flux_};
   v_old_ = mesh_.volume;
   if (moved_) {
     grid_flux_ = swept_face_volumes(grid_, next_, geometry_);
+    if (bdf2) level.swept = grid_flux_;
     for (double& g : grid_flux_) g /= dt;
     grid_ = next_;
     update_mesh(grid_, mesh_);
@@ -133,29 +153,38 @@ StepReport AleFlowSolver::advance(double dt) {
   } else {
     std::fill(grid_flux_.begin(), grid_flux_.end(), 0.0);
   }
+  if (bdf2) step_grid_flux(w, level.swept, previous_.swept, dt, grid_flux_);
   const FvMesh& m = mesh_;
-  // Relative flux: the last projection's fluid flux minus the grid's.
+  // Relative flux: the last projection's fluid flux (BDF2: extrapolated to t^{n+1}) minus the grid's.
   std::vector<double> rel(nf);
-  for (int f = 0; f < nf; ++f) rel[f] = flux_[f] - grid_flux_[f];
+  if (bdf2)
+    extrapolate(w, flux_, previous_.flux, rel);
+  else
+    rel = flux_;
+  for (int f = 0; f < nf; ++f) rel[f] -= grid_flux_[f];
   // Pressure force of p^n on the new grid, and the body force at mid-step.
   pressure_gradient();
   std::vector<double> fu(nc), fv(nc);
   const double rho = props_.density;
   for (int c = 0; c < nc; ++c) {
     double ax = 0, ay = 0;
-    if (source_) source_(m.xc[c], m.yc[c], t_ + 0.5 * dt, ax, ay);
+    if (source_) source_(m.xc[c], m.yc[c], t_ + (bdf2 ? dt : 0.5 * dt), ax, ay);
     fu[c] = m.volume[c] * (ax - gpx_[c] / rho);
     fv[c] = m.volume[c] * (ay - gpy_[c] / rho);
   }
   StepReport report;
-  if (props_.predictor == Predictor::Implicit)
+  if (bdf2)
+    bdf2_predictor(dt, w, rel, fu, fv, report);
+  else if (props_.predictor == Predictor::Implicit)
     implicit_predictor(dt, rel, fu, fv, report);
   else
     heun_predictor(dt, rel, fu, fv);
-  // Projection.
-  predictor_fluxes(m, bc_, u_, v_, p_, gpx_, gpy_, dt / rho, grid_flux_, flux_);
-  project(dt / rho, q_, report);
-  for (int c = 0; c < nc; ++c) p_[c] += rho * q_[c] / dt;
+  // Projection: the increment's time scale is dt / a0 (BDF2's weight of u^{n+1}; Euler: dt).
+  const double dt_projection = dt / w.a0;
+  predictor_fluxes(m, bc_, u_, v_, p_, gpx_, gpy_, dt_projection / rho, grid_flux_, flux_);
+  if (props_.nonorthogonal_pressure) nonorthogonal_.add_to_fluxes(m, p_, -dt_projection / rho, flux_);
+  project(dt_projection / rho, q_, report);
+  for (int c = 0; c < nc; ++c) p_[c] += rho * q_[c] / dt_projection;
   // Pressure level: zero mean over the far-field cells, when there is a far field.
   double sum = 0, area = 0;
   for (int s = 0; s < 4; ++s) {
@@ -170,6 +199,7 @@ StepReport AleFlowSolver::advance(double dt) {
   if (area > 0)
     for (double& p : p_) p -= sum / area;
   pressure_gradient();
+  if (bdf2) previous_ = std::move(level);
   t_ += dt;
   ++step_;
   check_divergence(m, u_, v_, p_, props_.max_speed, step_, t_);

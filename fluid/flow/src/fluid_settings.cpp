@@ -44,6 +44,13 @@ FluidSettings parse_fluid_settings(const Config& c, ParticipantAir& air) {
   Config im = c.optional_section("implicit");
   s.flow.implicit_tolerance = im.real_or("tolerance", defaults.flow.implicit_tolerance, {0.0, 1e-1, true, false});
   s.flow.implicit_max_sweeps = static_cast<int>(im.integer_or("max_sweeps", defaults.flow.implicit_max_sweeps, 2, 100000));
+  s.flow.implicit_max_corrections =
+      static_cast<int>(im.integer_or("max_corrections", defaults.flow.implicit_max_corrections, 1, 1000));
+  // docs/fluid.md, "Time scheme": BDF2 is implicit in the momentum, so it runs with the implicit predictor.
+  s.flow.time_scheme =
+      c.string_or("time_scheme", "euler", {"euler", "bdf2"}) == "bdf2" ? TimeScheme::Bdf2 : TimeScheme::Euler;
+  if (s.flow.time_scheme == TimeScheme::Bdf2 && !implicit)
+    throw c.error("time_scheme", "\"bdf2\" needs \"predictor\": \"implicit\" (BDF2 is implicit in the momentum)");
   s.dt_max_s = c.real_or("dt_max_s", defaults.dt_max_s, Bounds::positive());
   if (c.has("reference_area_m2")) s.reference_area_m2 = c.real("reference_area_m2", Bounds::positive());
   s.reference_speed_m_s = c.real_or("reference_speed_m_s", defaults.reference_speed_m_s, Bounds::positive());
@@ -66,6 +73,7 @@ FluidSettings parse_fluid_settings(const Config& c, ParticipantAir& air) {
   s.flow.pressure.tolerance = p.real_or("tolerance", defaults.flow.pressure.tolerance, {0.0, 1e-2, true, false});
   s.flow.pressure.max_iterations =
       static_cast<int>(p.integer_or("max_iterations", defaults.flow.pressure.max_iterations, 1, 100000));
+  s.flow.nonorthogonal_pressure = p.boolean_or("nonorthogonal_correction", defaults.flow.nonorthogonal_pressure);
   s.grid = grid::parse(c.section("grid"));
   s.polar_grid = c.string_or("grid_generator", "elliptic", {"elliptic", "polar"}) == "polar";
   if (s.polar_grid && s.grid.body != grid::BodyKind::Solid)

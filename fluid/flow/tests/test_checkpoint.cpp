@@ -56,11 +56,13 @@ struct Fluid {
 
 // As the implicit scheme runs: every step saves, attempts, restores and
 // repeats; the last repeat stands and the next step starts from it.
-static void check_repeats(flow::Predictor predictor, double dt) {
+static void check_repeats(flow::Predictor predictor, double dt, flow::TimeScheme scheme = flow::TimeScheme::Euler,
+                          bool nonorthogonal_pressure = false) {
   grid::GridSettings s;
   s.cells_around = 40, s.cells_out = 30, s.first_cell_m = 0.02, s.far_field_radius_m = 20;
   flow::FlowProperties p;
   p.density = 1.225, p.kinematic_viscosity = 1.5e-5, p.predictor = predictor;
+  p.time_scheme = scheme, p.nonorthogonal_pressure = nonorthogonal_pressure;
   Fluid f(s, shape(0, dt), p);
   for (int n = 1; n <= 4; ++n) {
     const grid::CGrid saved_grid = f.grid;
@@ -82,6 +84,13 @@ TEST(FluidCheckpoint, RepeatedStepIsBitIdenticalToTheFirstAttempt) { check_repea
 // The implicit predictor's operator is assembled in every step from the
 // step's own fluxes: nothing of an earlier attempt survives a restore.
 TEST(FluidCheckpoint, ImplicitPredictorRepeatsBitForBit) { check_repeats(flow::Predictor::Implicit, 2e-3); }
+// BDF2 reads the level n-1 (velocities, volumes, swept volumes, fluxes, the
+// last step): it is in the checkpoint, so a repeat from step 2 on (the first
+// BDF2 step, after the Euler start) is bit for bit; with the implicit
+// non-orthogonal pressure term as well.
+TEST(FluidCheckpoint, Bdf2RepeatsBitForBit) {
+  check_repeats(flow::Predictor::Implicit, 2e-3, flow::TimeScheme::Bdf2, true);
+}
 
 // The same through the fluid participant (grid, flow, surface loads), driven as
 // the implicit scheme drives it; with a porous canopy the last through-flow

@@ -119,13 +119,15 @@ TEST(GridMotion, RigidTranslationOfTheCGridSweepsTheTranslationFlux) {
 // Uniform axial flow (axisymmetric) or uniform oblique flow (planar) with
 // prescribed far-field values on every non-axis side.
 double uniform_flow_error(Geometry geo, PressureMethod method, Predictor predictor = Predictor::Heun,
-                          double cfl = 0.5) {
+                          double cfl = 0.5, TimeScheme scheme = TimeScheme::Euler, double pressure_tolerance = 1e-9) {
   const double U = geo == Geometry::Planar ? 0.7 : 0.0, V = 1.3;
   RandomMotion motion(11, 0.06);
   StructuredGrid base = rectangle(16, 14, 0.0, 1.0, 0.0, 1.0);
   FlowProperties props;
   props.density = 1.2, props.kinematic_viscosity = 0.01, props.pressure.method = method;
   props.predictor = predictor;
+  props.time_scheme = scheme;
+  props.pressure.tolerance = pressure_tolerance;
   AleFlowSolver s(motion.at(base, 0.0, true), geo, props);
   for (int k = 0; k < 4; ++k) {
     BoundarySide& b = s.boundaries().sides[k];
@@ -165,6 +167,26 @@ TEST(GeometricConservationLaw, ImplicitPredictorKeepsUniformFlowAtCfl5) {
   for (Geometry geo : {Geometry::Axisymmetric, Geometry::Planar}) {
     double err = uniform_flow_error(geo, PressureMethod::ConjugateGradientMultigrid, Predictor::Implicit, 5.0);
     std::printf("GCL implicit CFL 5 %s: max deviation from uniform flow %.3e\n",
+                geo == Geometry::Planar ? "planar" : "axisymmetric", err);
+    EXPECT_LT(err, 1e-12);
+  }
+}
+
+// BDF2 at CFL 5: the grid flux of each step is the BDF2 combination of the
+// two steps' swept volumes, G* = (a0 dV^{n+1} - a2 dV^n) / dt, so its sum over
+// a cell is the BDF2 rate of the cell's volume (time_scheme.hpp) and a uniform
+// field stays uniform; the CFL-limited steps vary, so the variable-step weights
+// take part. Pressure tolerance 1e-13: the divergence a projection leaves
+// (below the tolerance the CG does not iterate) enters the conservative
+// convection as u div(F), and the extrapolation (1 + w) F^n - w F^{n-1} feeds
+// it back with a gain above 1, so that with the default 1e-9 the deviation
+// settles at that tolerance (5e-9 after 60 steps, also on a grid at rest)
+// rather than at round-off (docs/validation.md §10).
+TEST(GeometricConservationLaw, Bdf2KeepsUniformFlowAtCfl5) {
+  for (Geometry geo : {Geometry::Axisymmetric, Geometry::Planar}) {
+    double err = uniform_flow_error(geo, PressureMethod::ConjugateGradientMultigrid, Predictor::Implicit, 5.0,
+                                    TimeScheme::Bdf2, 1e-13);
+    std::printf("GCL BDF2 CFL 5 %s: max deviation from uniform flow %.3e\n",
                 geo == Geometry::Planar ? "planar" : "axisymmetric", err);
     EXPECT_LT(err, 1e-12);
   }

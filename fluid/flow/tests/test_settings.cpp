@@ -53,6 +53,24 @@ TEST(FluidSettings, ErrorsNameTheKey) {
   EXPECT_EQ(error_path(R"("predictor": "implicit", "implicit": {"max_sweeps": 1})"), "fluid.implicit.max_sweeps");
 }
 
+// The time scheme: Euler by default (the records of today's cases), BDF2 with
+// the implicit predictor only; the non-orthogonal pressure term off by default.
+TEST(FluidSettings, Bdf2TimeSchemeNeedsTheImplicitPredictor) {
+  flow::FluidSettings e = parse(R"("predictor": "implicit")");
+  EXPECT_EQ(e.flow.time_scheme, flow::TimeScheme::Euler);
+  EXPECT_FALSE(e.flow.nonorthogonal_pressure);
+  flow::FluidSettings s = parse(
+      R"("predictor": "implicit", "time_scheme": "bdf2", "implicit": {"max_corrections": 3}, "pressure": {"nonorthogonal_correction": true})");
+  EXPECT_EQ(s.flow.time_scheme, flow::TimeScheme::Bdf2);
+  EXPECT_EQ(s.flow.implicit_max_corrections, 3);
+  EXPECT_TRUE(s.flow.nonorthogonal_pressure);
+  EXPECT_EQ(error_path(R"("time_scheme": "bdf2")"), "fluid.time_scheme");
+  EXPECT_EQ(error_path(R"("predictor": "implicit", "time_scheme": "crank_nicolson")"), "fluid.time_scheme");
+  EXPECT_EQ(error_path(R"("predictor": "implicit", "implicit": {"max_corrections": 0})"),
+            "fluid.implicit.max_corrections");
+  EXPECT_EQ(error_path(R"("pressure": {"nonorthogonal_correction": 1})"), "fluid.pressure.nonorthogonal_correction");
+}
+
 // The implicit section is read with either predictor, so that a case file
 // written for one switches with a single --set fluid.predictor=...
 TEST(FluidSettings, ImplicitSectionIsCheckedWithHeunToo) {

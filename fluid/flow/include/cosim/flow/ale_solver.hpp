@@ -9,17 +9,22 @@
 //   s.initialise(u0, v0);                 // projects the initial field
 //   loop: set boundary values for t + dt; s.move_grid(next_grid); s.advance(dt);
 //
-// Time accuracy: the convecting fluid flux is the last projection's and the
-// pressure splitting is first order, so the scheme is first order in time
-// (the Heun stages give the stability of RK2 for the upwind-biased convection).
+// Time accuracy (time_scheme.hpp): with TimeScheme::Euler the convecting fluid
+// flux is the last projection's and the pressure splitting is first order, so
+// the scheme is first order in time (the Heun stages give the stability of RK2
+// for the upwind-biased convection). TimeScheme::Bdf2 (implicit predictor
+// only) is second order: variable-step BDF2 with its GCL, the convecting flux
+// extrapolated to t^{n+1}, the pressure increment with the BDF2 weight.
 #pragma once
 
 #include "cosim/flow/boundary_conditions.hpp"
 #include "cosim/flow/fv_mesh.hpp"
 #include "cosim/flow/implicit_momentum.hpp"
 #include "cosim/flow/momentum.hpp"
+#include "cosim/flow/nonorthogonal_pressure.hpp"
 #include "cosim/flow/porous_wall.hpp"
 #include "cosim/flow/pressure_solver.hpp"
+#include "cosim/flow/time_scheme.hpp"
 
 #include <functional>
 #include <vector>
@@ -39,6 +44,9 @@ struct FlowProperties {
   Predictor predictor = Predictor::Heun;
   double implicit_tolerance = 1e-6;       // Implicit: stop the sweeps at max |change| / max |du| below this
   int implicit_max_sweeps = 200;
+  int implicit_max_corrections = 20;      // BDF2: at most this many deferred-correction passes per step
+  TimeScheme time_scheme = TimeScheme::Euler;  // Bdf2 needs Predictor::Implicit
+  bool nonorthogonal_pressure = false;         // the face gradient's non-orthogonal part implicit (nonorthogonal_pressure.hpp)
 };
 
 struct StepReport {
@@ -74,6 +82,8 @@ class AleFlowSolver {
   // Sets the cell velocities, makes the face fluxes divergence-free with the
   // walls moving at their boundary velocities (set them first), p = 0.
   void initialise(const std::vector<double>& u, const std::vector<double>& v, double t0 = 0.0);
+  // A known pressure at t0 after initialise() (exact and manufactured solutions) [Pa].
+  void set_pressure(const std::vector<double>& p);
   // The grid at the end of the next step (same size); without it the grid stays.
   void move_grid(const StructuredGrid& next);
   StepReport advance(double dt);
@@ -90,6 +100,7 @@ class AleFlowSolver {
     double t = 0.0;
     long step = 0;
     PorousBaffle::State porous;  // the last through-flow (the next step's linearisation)
+    PreviousTimeLevel previous;  // BDF2: the level n-1 (empty with Euler)
   };
   Checkpoint checkpoint();
   void restore(const Checkpoint& c);
@@ -126,6 +137,9 @@ class AleFlowSolver {
                       const std::vector<double>& fv);
   void implicit_predictor(double dt, const std::vector<double>& relative_flux, const std::vector<double>& fu,
                           const std::vector<double>& fv, StepReport& report);
+  // BDF2 in delta form about the extrapolated velocity (time_scheme.hpp).
+  void bdf2_predictor(double dt, const TimeWeights& w, const std::vector<double>& relative_flux,
+                      const std::vector<double>& fu, const std::vector<double>& fv, StepReport& report);
 
   Geometry geometry_;
   FlowProperties props_;
@@ -141,10 +155,12 @@ class AleFlowSolver {
   std::vector<double> gpx_, gpy_;  // cell gradient of p (lagged for boundary extrapolation)
   double t_ = 0.0;
   long step_ = 0;
+  PreviousTimeLevel previous_;  // BDF2's level n-1, state (checkpointed)
   // Work arrays.
   MomentumWorkspace work_;
   ImplicitMomentum implicit_;
-  std::vector<double> v_old_, ru1_, rv1_, ru2_, rv2_, u1_, v1_, faces_, div_, rhs_, gx_, gy_;
+  NonorthogonalPressure nonorthogonal_;
+  std::vector<double> v_old_, ru1_, rv1_, ru2_, rv2_, u1_, v1_, ue_, ve_, faces_, div_, rhs_, gx_, gy_;
 };
 
 }  // namespace cosim::flow
