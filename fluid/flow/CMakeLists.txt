@@ -100,6 +100,19 @@ if(COSIM_BUILD_TESTS AND TARGET cosim_grid AND TARGET cosim)
                          "${_fine};${_implicit};run.dt_max_s=0.2" "1;1;--check-cd;1.087;0.02;--check-ls;0.88;0.05")
   cosim_fluid_validation(validation_disk_added_mass_implicit ${_cfg}/disk_added_mass.json "${_implicit}"
                          "1;2;--check-mean-drag;0.02;0.1;2.6667;0.10")
+  # The second-order time scheme (docs/fluid.md, "Time scheme"; docs/validation.md §10): BDF2 with the
+  # implicit non-orthogonal pressure term. The coarse sphere unchanged against its Heun numbers (C_D 1.0924
+  # within 0.1 %, L_s 0.8455 D within 0.5 %); the disk's added mass (10 % at the 0.02 m thickness of the
+  # case, 5 % for a 0.005 m disk: the excess of the 0.02 m disk is its thickness, not the time step).
+  set(_bdf2 "fluid.predictor=implicit;fluid.time_scheme=bdf2;fluid.pressure.nonorthogonal_correction=true")
+  cosim_fluid_validation(validation_sphere_re100_64x56_bdf2 ${_cfg}/sphere_re100.json
+                         "${_coarse};${_bdf2};fluid.cfl=5;run.dt_max_s=0.2"
+                         "1;1;--check-cd;1.0924;0.001;--check-ls;0.8455;0.005")
+  cosim_fluid_validation(validation_disk_added_mass_bdf2 ${_cfg}/disk_added_mass.json "${_bdf2};fluid.cfl=10"
+                         "1;2;--check-mean-drag;0.02;0.1;2.6667;0.10")
+  cosim_fluid_validation(validation_disk_added_mass_thin_bdf2 ${_cfg}/disk_added_mass.json
+                         "${_bdf2};fluid.cfl=10;fluid.grid.thickness_m=0.005;fluid.grid.first_cell_m=0.0025"
+                         "1;2;--check-mean-drag;0.02;0.1;2.6667;0.05")
   # Porous disk at 1 m/s, dp = A w (docs/validation.md §8): actuator-disk theory gives the through-flow
   # ratio beta = 1 - A / (2 rho U) and C_D = 4 beta (1 - beta), valid for beta >= 0.6 (induction a <= 0.4).
   # Mean over 10-20 s: drag [N] = C_D pi / 2 within 3 %, beta within 5 %.
