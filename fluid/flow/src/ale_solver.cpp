@@ -162,7 +162,7 @@ StepReport AleFlowSolver::advance(double dt) {
   else
     rel = flux_;
   for (int f = 0; f < nf; ++f) rel[f] -= grid_flux_[f];
-  // Pressure force of p^n on the new grid, and the body force at mid-step.
+  // Pressure force of p^n on the new grid, and the body force at mid-step (BDF2: at t^{n+1}).
   pressure_gradient();
   std::vector<double> fu(nc), fv(nc);
   const double rho = props_.density;
