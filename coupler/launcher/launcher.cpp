@@ -392,7 +392,10 @@ int launch(const CaseSummary& c, const LaunchOptions& o) {
       nlohmann::json j = nlohmann::json::parse(message.to_string());
       if (std::optional<RunStatus> status = RunStatus::from_json(j)) {
         for (Child* child : children)
-          if (child->role == status->role) child->report = std::move(status);
+          if (child->role == status->role) {
+            child->report = std::move(status);
+            break;  // one child per role; `status` is moved from
+          }
       } else {
         line.update(j);
         have_report = true;

@@ -9,10 +9,9 @@
 // every flush; the file is flushed to disk after each block.
 #pragma once
 
-#include <hdf5.h>
-
 #include <cstddef>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -63,22 +62,16 @@ class Recorder {
   const std::string& file() const { return file_; }
 
  private:
-  struct Series {
-    std::string path;
-    std::size_t width;
-    hid_t dataset;
-    hsize_t written = 0;
-    std::vector<double> pending;
-  };
-  hid_t ensure_parent_groups(const std::string& path);
+  struct Series;
+  struct Impl;  // the HDF5 handles (recorder.cpp): hdf5.h stays out of this header
+  void ensure_parent_groups(const std::string& path);
   void write_pending(Series& s);
 
   std::string file_;
-  hid_t handle_ = -1;
+  std::unique_ptr<Impl> impl_;
   int flush_every_;
   int steps_since_flush_ = 0;
   bool flushed_rows_ = false;  // the first recorded step is on disk
-  std::vector<Series> series_;
   bool continuing_ = false;
   RowCounts continue_rows_;
 };
