@@ -14,8 +14,8 @@
 // (structure) seconds before each of its sends, as the solvers do in a run
 // (the C-9: 3e-3,1.3e-3); the structure's part is subtracted from the round
 // trip, so what is printed is still the cost of the two messages.
-#include "cosim/coupling_scheme.hpp"
-#include "cosim/participant.hpp"
+#include "cosim/coupler/coupling_scheme.hpp"
+#include "cosim/coupler/participant.hpp"
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -146,8 +146,7 @@ void measure(const std::string& name, const std::string& raw_endpoint, const std
         (void)zmq::recv_multipart(raw, std::back_inserter(in));
       } else {
         link.send(loads_message(step, t, dt));
-        InterfaceState next =
-            state_from_message(link.receive_step({proto::MessageType::State}, step + 1, t + dt, dt));
+        InterfaceState next = state_from_message(link.receive_step({proto::MessageType::State}, step + 1, t + dt, dt));
         ++step;
         t += dt;
       }
@@ -173,12 +172,12 @@ int main(int argc, char** argv) {
   }
   std::string ipc = "ipc:///tmp/cosim-bench-" + std::to_string(getpid());
   int port = 20000 + getpid() % 20000;
-  std::printf("coupling_latency: %d round trips of a %d-node coupling step each way, median, raw and coupled "
-              "alternating in blocks of %d\n",
-              round_trips, kNodes, kBlock);
+  std::printf(
+      "coupling_latency: %d round trips of a %d-node coupling step each way, median, raw and coupled "
+      "alternating in blocks of %d\n",
+      round_trips, kNodes, kBlock);
   std::printf("%-6s %14s %14s %8s\n", "", "raw zmq [us]", "coupled [us]", "ratio");
   measure("ipc", ipc + "-raw", ipc + "-coupled", round_trips);
-  measure("tcp", "tcp://127.0.0.1:" + std::to_string(port), "tcp://127.0.0.1:" + std::to_string(port + 1),
-          round_trips);
+  measure("tcp", "tcp://127.0.0.1:" + std::to_string(port), "tcp://127.0.0.1:" + std::to_string(port + 1), round_trips);
   return 0;
 }

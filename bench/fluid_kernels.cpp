@@ -15,6 +15,8 @@
 // (ImplicitMomentum::solve), one pressure solve (set_operator with the
 // fabric's links and PressureSolver::solve from zero to the case's 1e-9), and
 // a whole ALE step (AleFlowSolver::advance from a checkpoint).
+#include "cosim/common/shape_sequence.hpp"
+#include "cosim/common/threads.hpp"
 #include "cosim/flow/ale_solver.hpp"
 #include "cosim/flow/implicit_momentum.hpp"
 #include "cosim/flow/momentum.hpp"
@@ -22,8 +24,6 @@
 #include "cosim/flow/pressure_solver.hpp"
 #include "cosim/flow/projection.hpp"
 #include "cosim/grid/c_grid.hpp"
-#include "cosim/shape_sequence.hpp"
-#include "cosim/threads.hpp"
 #include "shape_frames.hpp"
 
 #include <algorithm>
@@ -99,9 +99,10 @@ int main(int argc, char** argv) {
   set_compute_threads(1);
   flow::StepReport last;
   for (int n = 1; n <= warm; ++n) last = step(n);
-  std::printf("fluid kernels: C-9 porous thin shell %d x %d, t = %.3f s after %d steps of %.0e s "
-              "(last: %d pressure iterations, %d momentum sweeps)\n",
-              ni, nj, solver.time(), warm, dt, last.pressure_iterations, last.momentum_sweeps);
+  std::printf(
+      "fluid kernels: C-9 porous thin shell %d x %d, t = %.3f s after %d steps of %.0e s "
+      "(last: %d pressure iterations, %d momentum sweeps)\n",
+      ni, nj, solver.time(), warm, dt, last.pressure_iterations, last.momentum_sweeps);
 
   // The state every kernel starts from.
   const grid::CGrid grid_start = cg;
@@ -138,7 +139,11 @@ int main(int argc, char** argv) {
   double y_next = 0;
   const Meridian next_shape = shape_at(shapes, t0 + (warm + 1) * dt, y_next);
   std::vector<Kernel> kernels = {
-      {"grid update (elliptic)", [&] { g = grid_start; g.update(next_shape, y_next); }},
+      {"grid update (elliptic)",
+       [&] {
+         g = grid_start;
+         g.update(next_shape, y_next);
+       }},
       {"metrics (update_mesh)", [&] { flow::update_mesh(grid_start.grid(), mesh_copy); }},
       {"momentum rate (explicit part)",
        [&] { flow::momentum_rate(mesh, solver.boundaries(), nu, rel, solver.u(), solver.v(), work, du, dv); }},

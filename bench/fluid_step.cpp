@@ -97,9 +97,11 @@ int main(int argc, char** argv) {
           double sp = std::hypot(solver.u()[c], solver.v()[c]);
           if (sp > vmax) vmax = sp, worst = c;
         }
-        std::printf("C_D(S0) %.4f  step %4d t %.4e dt %.3e |u|max %9.3f at (%d,%d) r=%.3f y=%.3f p=%.3e  it %d res %.1e div %.1e\n", cd, n + 1,
-                    solver.time(), dt, vmax, worst / m.nj, worst % m.nj, m.xc[worst], m.yc[worst], solver.p()[worst],
-                    rep.pressure_iterations, rep.pressure_residual, rep.max_divergence);
+        std::printf(
+            "C_D(S0) %.4f  step %4d t %.4e dt %.3e |u|max %9.3f at (%d,%d) r=%.3f y=%.3f p=%.3e  it %d res %.1e div "
+            "%.1e\n",
+            cd, n + 1, solver.time(), dt, vmax, worst / m.nj, worst % m.nj, m.xc[worst], m.yc[worst], solver.p()[worst],
+            rep.pressure_iterations, rep.pressure_residual, rep.max_divergence);
         std::fflush(stdout);
       }
       auto t2 = std::chrono::steady_clock::now();

@@ -11,8 +11,8 @@
 // printed separately, it is paid once per run.
 //
 // Usage: grid_update_bench [SHAPES.h5] [steps at 70x60, default 200] [levels, default 3]
+#include "cosim/common/shape_sequence.hpp"
 #include "cosim/grid/c_grid.hpp"
-#include "cosim/shape_sequence.hpp"
 #include "shape_frames.hpp"
 
 #include <algorithm>
@@ -32,10 +32,9 @@ int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   const ShapeSequence shapes = read_shape_sequence(file);
   const double t0 = 0.6, dt = 1e-4;
-  std::printf("grid update benchmark: C-9 inflation at t = %.2f s, dt = %.0e s per step (%s)\n", t0, dt,
-              file.c_str());
-  std::printf("%10s %8s %12s %12s %14s %12s %12s %14s\n", "cells", "steps", "median ms", "mean ms",
-              "sweeps med/mean", "no sweep", "vs 0.5 ms", "1st update ms");
+  std::printf("grid update benchmark: C-9 inflation at t = %.2f s, dt = %.0e s per step (%s)\n", t0, dt, file.c_str());
+  std::printf("%10s %8s %12s %12s %14s %12s %12s %14s\n", "cells", "steps", "median ms", "mean ms", "sweeps med/mean",
+              "no sweep", "vs 0.5 ms", "1st update ms");
   double base_per_cell = 0.0;
   for (int level = 0; level < levels; ++level) {
     GridSettings s;

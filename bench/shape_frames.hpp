@@ -2,8 +2,8 @@
 // taken linearly in time between its frames, held at its ends.
 #pragma once
 
-#include "cosim/geometry.hpp"
-#include "cosim/shape_sequence.hpp"
+#include "cosim/common/geometry.hpp"
+#include "cosim/common/shape_sequence.hpp"
 
 #include <algorithm>
 

@@ -122,10 +122,11 @@ int main(int argc, char** argv) {
     const int reps = 20000;
     auto r0 = Clock::now();
     for (int i = 0; i < reps; ++i) model.rhs(0.0, y0.data(), f.data());
-    std::printf("structure_step: C-9 MSD, %d ODEs, dt = %.0e s, %d coupling steps (t = 0 .. %.2f s), "
-                "2 coupling iterations per step; one RHS evaluation %.2f us\n",
-                model.size(), dt, steps, steps * dt,
-                std::chrono::duration<double, std::micro>(Clock::now() - r0).count() / reps);
+    std::printf(
+        "structure_step: C-9 MSD, %d ODEs, dt = %.0e s, %d coupling steps (t = 0 .. %.2f s), "
+        "2 coupling iterations per step; one RHS evaluation %.2f us\n",
+        model.size(), dt, steps, steps * dt,
+        std::chrono::duration<double, std::micro>(Clock::now() - r0).count() / reps);
   }
   MsdParameters ref_p = base;
   ref_p.integrator.relative_tolerance = 1e-12;
@@ -141,10 +142,10 @@ int main(int argc, char** argv) {
     int newton_iterations;
   };
   using M = IntegratorSettings::Method;
-  const std::vector<Case> cases = {
-      {"cvode (before)", M::cvode, 0, 0},  {"rk2, h 5e-5", M::rk2, 5e-5, 0},   {"rk2, h 2.5e-5", M::rk2, 2.5e-5, 0},
-      {"rk3, h 1e-4", M::rk3, 1e-4, 0},    {"rk3, h 5e-5", M::rk3, 5e-5, 0},   {"rk3, h 2.5e-5", M::rk3, 2.5e-5, 0},
-      {"trbdf2, h 1e-4", M::trbdf2, 1e-4, 0}};
+  const std::vector<Case> cases = {{"cvode (before)", M::cvode, 0, 0},    {"rk2, h 5e-5", M::rk2, 5e-5, 0},
+                                   {"rk2, h 2.5e-5", M::rk2, 2.5e-5, 0},  {"rk3, h 1e-4", M::rk3, 1e-4, 0},
+                                   {"rk3, h 5e-5", M::rk3, 5e-5, 0},      {"rk3, h 2.5e-5", M::rk3, 2.5e-5, 0},
+                                   {"trbdf2, h 1e-4", M::trbdf2, 1e-4, 0}};
   std::printf("  %-16s %9s %9s %9s %9s %8s %9s %11s %10s %10s\n", "integrator", "median", "p90", "mean", "RHS/it",
               "jac/step", "steps/it", "pos. error", "payload v", "force");
   std::printf("  %-16s %9s %9s %9s %9s %8s %9s %11s %10s %10s\n", "", "[us/it]", "[us/it]", "[us/it]", "", "", "",
@@ -171,9 +172,9 @@ int main(int argc, char** argv) {
     }
     const IntegratorStats& s = r.stats;
     std::printf("  %-16s %9.1f %9.1f %9.1f %9.1f %8.2f %9.2f %11.2e %10.4f %10.3f\n", c.label.c_str(),
-                percentile(r.us, 0.5), percentile(r.us, 0.9), mean, double(s.rhs_evals + s.jac_rhs_evals) / r.iterations,
-                double(s.jac_evals) / steps, double(s.steps) / r.iterations, err, r.end.payload_velocity,
-                r.end.payload_force);
+                percentile(r.us, 0.5), percentile(r.us, 0.9), mean,
+                double(s.rhs_evals + s.jac_rhs_evals) / r.iterations, double(s.jac_evals) / steps,
+                double(s.steps) / r.iterations, err, r.end.payload_velocity, r.end.payload_force);
   }
   std::printf("  reference (CVODE, tolerances 1e-12): payload v = %.4f m/s, force = %.3f N\n", ref.end.payload_velocity,
               ref.end.payload_force);

@@ -5,7 +5,7 @@
 //   build/bin/cosim run configs/validation/sphere_re100.json --out runs/sphere100
 // or checked alone:  build/bin/fluid --case CASE.json --validate
 // Method, keys and records: docs/fluid.md.
+#include "cosim/coupler/participant_main.hpp"
 #include "cosim/flow/fluid_adapter.hpp"
-#include "cosim/participant_main.hpp"
 
 int main(int argc, char** argv) { return cosim::fluid_main(argc, argv, "fluid", cosim::flow::make_fluid_adapter); }

@@ -4,7 +4,7 @@
 //
 //   cosim run configs/c9_free_fall.json          (with the prescribed-pressure stub)
 //   structure --case CASE.json --validate        (check the "structure" section only)
-#include "cosim/participant_main.hpp"
+#include "cosim/coupler/participant_main.hpp"
 #include "cosim/structure/msd_adapter.hpp"
 
 int main(int argc, char** argv) {

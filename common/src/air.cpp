@@ -1,4 +1,4 @@
-#include "cosim/air.hpp"
+#include "cosim/common/air.hpp"
 
 namespace cosim {
 

@@ -1,8 +1,8 @@
 // The "air" section and the participants' deprecated air keys, see air_settings.hpp.
-#include "cosim/air_settings.hpp"
+#include "cosim/common/air_settings.hpp"
 
-#include "cosim/log.hpp"
-#include "cosim/standard_atmosphere.hpp"
+#include "cosim/common/log.hpp"
+#include "cosim/common/standard_atmosphere.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -29,9 +29,7 @@ std::string format(double v) {
 
 // The standard's sea level with its tabulated density 1.2250 kg/m^3 (the ideal
 // gas gives 1.2249992): today's default of every participant, kept exactly.
-Air standard_sea_level() {
-  return Air::from_dynamic(1.225, us1976::at_altitude(0.0).dynamic_viscosity);
-}
+Air standard_sea_level() { return Air::from_dynamic(1.225, us1976::at_altitude(0.0).dynamic_viscosity); }
 
 }  // namespace
 
@@ -48,7 +46,9 @@ CaseAir CaseAir::parse(const Config& root) {
   const bool rho = a.has(kDensity), nu = a.has(kKinematic), mu = a.has(kDynamic);
   if (a.has("altitude_m")) {
     if (rho || nu || mu)
-      throw a.error(rho ? kDensity : nu ? kKinematic : kDynamic,
+      throw a.error(rho  ? kDensity
+                    : nu ? kKinematic
+                         : kDynamic,
                     "give either " + a.path_of("altitude_m") +
                         " (the standard atmosphere) or the density and a viscosity, not both");
     const double z = a.real("altitude_m", Bounds::closed(us1976::min_altitude_m, us1976::max_altitude_m));
@@ -56,13 +56,13 @@ CaseAir CaseAir::parse(const Config& root) {
     c.density_source = c.viscosity_source = a.path_of("altitude_m");
   } else {
     if (!rho)
-      throw a.error(kDensity, "missing: give " + a.path_of("altitude_m") + ", or " + a.path_of(kDensity) +
-                                  " with " + a.path_of(kKinematic) + " or " + a.path_of(kDynamic));
+      throw a.error(kDensity, "missing: give " + a.path_of("altitude_m") + ", or " + a.path_of(kDensity) + " with " +
+                                  a.path_of(kKinematic) + " or " + a.path_of(kDynamic));
     if (nu && mu)
       throw a.error(kDynamic, "give one of " + a.path_of(kKinematic) + " and " + a.path_of(kDynamic) + ", not both");
     if (!nu && !mu)
-      throw a.error(kKinematic, "missing: give " + a.path_of(kKinematic) + " or " + a.path_of(kDynamic) +
-                                    " with " + a.path_of(kDensity));
+      throw a.error(kKinematic, "missing: give " + a.path_of(kKinematic) + " or " + a.path_of(kDynamic) + " with " +
+                                    a.path_of(kDensity));
     const double density = a.real(kDensity, Bounds::positive());
     c.air = nu ? Air::from_kinematic(density, a.real(kKinematic, Bounds::positive()))
                : Air::from_dynamic(density, a.real(kDynamic, Bounds::positive()));
@@ -87,8 +87,9 @@ std::optional<double> read_deprecated(const Config& section, const std::string& 
     return std::nullopt;
   }
   const double own = section.real(key, bounds);
-  log::warn(section.path_of(key) + " is deprecated: give the air once, in the case's \"air\" section "
-                                   "(docs/case-file.md)");
+  log::warn(section.path_of(key) +
+            " is deprecated: give the air once, in the case's \"air\" section "
+            "(docs/case-file.md)");
   if (case_air.given && !agree(own, case_value))
     throw section.error(key, "disagrees with the \"air\" section: " + format(own) + " " + unit + " here, " +
                                  format(case_value) + " " + unit + " from " + case_source +
@@ -111,12 +112,11 @@ void ParticipantAir::settle(std::optional<Used>& slot, Used now, const Config& s
 }
 
 double ParticipantAir::density(const Config& section, const std::string& deprecated_key, Bounds bounds) {
-  auto own = read_deprecated(section, deprecated_key, bounds, case_, case_.air.density, case_.density_source,
-                             "kg/m^3");
-  settle(density_,
-         own && !case_.given ? Used{*own, section.path_of(deprecated_key)}
-                             : Used{case_.air.density, case_.density_source},
-         section, deprecated_key, "kg/m^3");
+  auto own = read_deprecated(section, deprecated_key, bounds, case_, case_.air.density, case_.density_source, "kg/m^3");
+  settle(
+      density_,
+      own && !case_.given ? Used{*own, section.path_of(deprecated_key)} : Used{case_.air.density, case_.density_source},
+      section, deprecated_key, "kg/m^3");
   return density_->value;
 }
 
@@ -172,8 +172,8 @@ std::optional<std::string> air_disagreement(const nlohmann::json& fluid, const n
     const double fv = f["value"].get<double>(), sv = s["value"].get<double>();
     if (agree(fv, sv)) continue;
     auto from = [](const nlohmann::json& j) { return j.value("from", std::string("unknown")); };
-    out += std::string(out.empty() ? "" : "; ") + key + " " + format(fv) + " " + unit + " for the fluid (" +
-           from(f) + "), " + format(sv) + " " + unit + " for the structure (" + from(s) + ")";
+    out += std::string(out.empty() ? "" : "; ") + key + " " + format(fv) + " " + unit + " for the fluid (" + from(f) +
+           "), " + format(sv) + " " + unit + " for the structure (" + from(s) + ")";
   }
   if (out.empty()) return std::nullopt;
   return "the participants would see different air: " + out +

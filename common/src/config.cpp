@@ -1,7 +1,7 @@
-#include "cosim/config.hpp"
+#include "cosim/common/config.hpp"
 
-#include "cosim/key_spellings.hpp"
-#include "cosim/log.hpp"
+#include "cosim/common/key_spellings.hpp"
+#include "cosim/common/log.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,9 +14,7 @@
 namespace cosim {
 namespace {
 
-std::string join(const std::string& path, const std::string& key) {
-  return path.empty() ? key : path + "." + key;
-}
+std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
 
 std::string type_name(const nlohmann::json& j) {
   if (j.is_number_integer()) return "integer";
@@ -175,16 +173,16 @@ Config Config::load(const std::string& file, const std::vector<std::string>& ove
   nlohmann::json document;
   std::size_t consumed = 0;
   CaseFileReader reader(document, file, text, consumed);
-  nlohmann::json::sax_parse(CountingIterator(text.data(), &consumed), CountingIterator(text.data() + text.size(), &consumed),
-                            &reader, nlohmann::json::input_format_t::json, /*strict=*/true, /*ignore_comments=*/true);
+  nlohmann::json::sax_parse(CountingIterator(text.data(), &consumed),
+                            CountingIterator(text.data() + text.size(), &consumed), &reader,
+                            nlohmann::json::input_format_t::json, /*strict=*/true, /*ignore_comments=*/true);
   for (const auto& o : overrides) apply_override(document, o);
   return from_json(std::move(document), file);
 }
 
 void apply_override(nlohmann::json& document, const std::string& assignment) {
   auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw ConfigError("", "--set expects PATH=VALUE, got '" + assignment + "'");
+  if (eq == std::string::npos || eq == 0) throw ConfigError("", "--set expects PATH=VALUE, got '" + assignment + "'");
   std::string path = assignment.substr(0, eq), text = assignment.substr(eq + 1);
   nlohmann::json value;
   try {
@@ -246,7 +244,8 @@ std::string Config::spelled(const std::string& key) const {
   if (old.empty() || !node_->contains(old)) return key;
   const std::string path = join(path_, old);
   if (shared_->warned.insert(path).second)
-    log::warn(path + " is deprecated: write " + join(path_, key) + " (units are spelled with _per_, docs/case-file.md)");
+    log::warn(path + " is deprecated: write " + join(path_, key) +
+              " (units are spelled with _per_, docs/case-file.md)");
   return old;
 }
 
@@ -278,8 +277,8 @@ void Config::check_bounds(const std::string& key, double v, const Bounds& b) con
   bool low = b.min && (b.min_exclusive ? v <= *b.min : v < *b.min);
   bool high = b.max && (b.max_exclusive ? v >= *b.max : v > *b.max);
   if (low || high) {
-    std::string range = std::string(b.min ? (b.min_exclusive ? "(" : "[") + format_number(*b.min) : "(-inf") +
-                        ", " + (b.max ? format_number(*b.max) + (b.max_exclusive ? ")" : "]") : "inf)");
+    std::string range = std::string(b.min ? (b.min_exclusive ? "(" : "[") + format_number(*b.min) : "(-inf") + ", " +
+                        (b.max ? format_number(*b.max) + (b.max_exclusive ? ")" : "]") : "inf)");
     throw error(key, "value " + format_number(v) + " is out of range " + range);
   }
 }
@@ -377,8 +376,8 @@ std::vector<std::vector<double>> Config::real_table(const std::string& key, Boun
     std::string rkey = key + "." + std::to_string(i);
     if (!row.is_array()) throw error(rkey, "expected an array of numbers, got " + type_name(row));
     if (!out.empty() && row.size() != out.front().size())
-      throw error(rkey, "has " + std::to_string(row.size()) + " values, row 0 has " +
-                            std::to_string(out.front().size()));
+      throw error(rkey,
+                  "has " + std::to_string(row.size()) + " values, row 0 has " + std::to_string(out.front().size()));
     out.emplace_back();
     for (std::size_t k = 0; k < row.size(); ++k) {
       std::string item = rkey + "." + std::to_string(k);

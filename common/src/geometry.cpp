@@ -1,4 +1,4 @@
-#include "cosim/geometry.hpp"
+#include "cosim/common/geometry.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "cosim/interrupt.hpp"
+#include "cosim/common/interrupt.hpp"
 
 #include <csignal>
 

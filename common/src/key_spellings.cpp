@@ -1,5 +1,5 @@
 // The deprecated key spellings, see key_spellings.hpp.
-#include "cosim/key_spellings.hpp"
+#include "cosim/common/key_spellings.hpp"
 
 #include <map>
 

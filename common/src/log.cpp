@@ -1,4 +1,4 @@
-#include "cosim/log.hpp"
+#include "cosim/common/log.hpp"
 
 #include <cstdio>
 

@@ -1,6 +1,6 @@
-#include "cosim/mapping.hpp"
+#include "cosim/common/mapping.hpp"
 
-#include "cosim/geometry.hpp"
+#include "cosim/common/geometry.hpp"
 
 #include <algorithm>
 #include <stdexcept>

@@ -1,6 +1,6 @@
-#include "cosim/recorder.hpp"
+#include "cosim/common/recorder.hpp"
 
-#include "cosim/h5_handle.hpp"
+#include "cosim/common/h5_handle.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -66,8 +66,7 @@ Recorder::Recorder(const std::string& file, int flush_every, const RowCounts& ro
 Recorder::~Recorder() {
   try {
     flush();
-  } catch (...) {
-  }
+  } catch (...) {}
 }
 
 void Recorder::ensure_parent_groups(const std::string& path) {
@@ -116,8 +115,8 @@ void Recorder::append(SeriesId id, const std::vector<double>& row) { append(id, 
 void Recorder::append(SeriesId id, const double* row, std::size_t width) {
   Series& s = impl_->series.at(id);
   if (width != std::max<std::size_t>(s.width, 1))
-    throw std::invalid_argument("Recorder: row of " + std::to_string(width) + " values for " + s.path +
-                                " of width " + std::to_string(s.width));
+    throw std::invalid_argument("Recorder: row of " + std::to_string(width) + " values for " + s.path + " of width " +
+                                std::to_string(s.width));
   s.pending.insert(s.pending.end(), row, row + width);
 }
 
@@ -158,9 +157,7 @@ Recorder::RowCounts Recorder::rows() {
   return counts;
 }
 
-bool Recorder::exists(const std::string& path) {
-  return H5Lexists(impl_->file, path.c_str(), H5P_DEFAULT) > 0;
-}
+bool Recorder::exists(const std::string& path) { return H5Lexists(impl_->file, path.c_str(), H5P_DEFAULT) > 0; }
 
 void Recorder::remove(const std::string& path) {
   if (exists(path)) check(H5Ldelete(impl_->file, path.c_str(), H5P_DEFAULT), "removing " + path);
@@ -168,13 +165,14 @@ void Recorder::remove(const std::string& path) {
 
 void Recorder::write_matrix(const std::string& path, const std::string& unit, const std::vector<double>& values,
                             std::size_t rows, std::size_t cols, const std::string& description) {
-  if (values.size() != rows * std::max<std::size_t>(cols, 1)) throw std::invalid_argument("Recorder::write_matrix: size mismatch for " + path);
+  if (values.size() != rows * std::max<std::size_t>(cols, 1))
+    throw std::invalid_argument("Recorder::write_matrix: size mismatch for " + path);
   ensure_parent_groups(path);
   if (continuing_) remove(path);
   hsize_t dims[2] = {rows, cols};
   H5Handle space = h5_space(H5Screate_simple(cols == 0 ? 1 : 2, dims, nullptr));
-  H5Handle dataset = h5_dataset(
-      H5Dcreate2(impl_->file, path.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  H5Handle dataset =
+      h5_dataset(H5Dcreate2(impl_->file, path.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
   if (!dataset.valid()) throw std::runtime_error("HDF5: cannot create dataset " + path + " in " + file_);
   check(H5Dwrite(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "writing " + path);
   attach_string(dataset, "unit", unit);

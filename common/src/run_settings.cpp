@@ -1,4 +1,4 @@
-#include "cosim/run_settings.hpp"
+#include "cosim/common/run_settings.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -26,8 +26,8 @@ RunSettings RunSettings::parse(const Config& run) {
   // A step longer than the run says nothing about the run's resolution: a
   // 1e300 s cap would let a stub cross the whole run in one step.
   if (s.dt_max > length)
-    throw run.error("dt_max_s", "value " + number(s.dt_max) + " is longer than the run, run.t_end_s - run.t_start_s = " +
-                                    number(length) + " s");
+    throw run.error("dt_max_s", "value " + number(s.dt_max) +
+                                    " is longer than the run, run.t_end_s - run.t_start_s = " + number(length) + " s");
   // Both sides compare times to 1e-9 relative (PROTOCOL.md §6): a step below
   // that no longer tells one step's time from the next (t + dt == t at worst).
   const double t_scale = std::max(std::abs(s.t_start), std::abs(s.t_end));

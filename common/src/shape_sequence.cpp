@@ -1,6 +1,6 @@
-#include "cosim/shape_sequence.hpp"
+#include "cosim/common/shape_sequence.hpp"
 
-#include "cosim/recorder.hpp"
+#include "cosim/common/recorder.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -52,8 +52,7 @@ void write_shape_sequence(const std::string& file, const ShapeSequence& s) {
   out.write_matrix("/shapes/time", "s", s.time, s.frames(), 0);
   out.write_matrix("/shapes/x", "m", x, s.frames(), n, "radial node position, apex first");
   out.write_matrix("/shapes/y", "m", y, s.frames(), n, "axial node position, apex first");
-  if (!s.payload_position.empty())
-    out.write_matrix("/shapes/payload_position", "m", s.payload_position, s.frames(), 0);
+  if (!s.payload_position.empty()) out.write_matrix("/shapes/payload_position", "m", s.payload_position, s.frames(), 0);
 }
 
 }  // namespace cosim

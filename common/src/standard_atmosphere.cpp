@@ -1,5 +1,5 @@
 // The lower U.S. Standard Atmosphere 1976, see standard_atmosphere.hpp.
-#include "cosim/standard_atmosphere.hpp"
+#include "cosim/common/standard_atmosphere.hpp"
 
 #include <algorithm>
 #include <array>
@@ -11,14 +11,14 @@ namespace cosim::us1976 {
 namespace {
 
 // The standard's defining constants.
-constexpr double g0 = 9.80665;           // [m^2/(s^2 m')], one geopotential metre per metre at sea level
-constexpr double r0 = 6356766.0;         // effective Earth radius for the geopotential [m]
-constexpr double R_star = 8.31432e3;     // gas constant [N m/(kmol K)]
-constexpr double M0 = 28.9644;           // sea-level mean molecular weight [kg/kmol]
-constexpr double T0 = 288.15;            // sea-level temperature [K]
-constexpr double P0 = 101325.0;          // sea-level pressure [Pa]
-constexpr double beta = 1.458e-6;        // Sutherland's constant [kg/(s m K^1/2)]
-constexpr double S = 110.4;              // Sutherland's temperature [K]
+constexpr double g0 = 9.80665;        // [m^2/(s^2 m')], one geopotential metre per metre at sea level
+constexpr double r0 = 6356766.0;      // effective Earth radius for the geopotential [m]
+constexpr double R_star = 8.31432e3;  // gas constant [N m/(kmol K)]
+constexpr double M0 = 28.9644;        // sea-level mean molecular weight [kg/kmol]
+constexpr double T0 = 288.15;         // sea-level temperature [K]
+constexpr double P0 = 101325.0;       // sea-level pressure [Pa]
+constexpr double beta = 1.458e-6;     // Sutherland's constant [kg/(s m K^1/2)]
+constexpr double S = 110.4;           // Sutherland's temperature [K]
 
 // The layers: base geopotential altitude H_b [m'] and molecular-scale
 // temperature gradient L_b [K/m'] (the standard's Table 4). The first extends

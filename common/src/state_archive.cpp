@@ -1,4 +1,4 @@
-#include "cosim/state_archive.hpp"
+#include "cosim/common/state_archive.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -51,7 +51,8 @@ class Cursor {
 std::string read_all(const std::string& file, std::size_t limit = std::string::npos) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read state file " + file);
-  if (limit == std::string::npos) return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  if (limit == std::string::npos)
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   std::string s(limit, '\0');
   in.read(s.data(), static_cast<std::streamsize>(limit));
   s.resize(static_cast<std::size_t>(in.gcount()));
@@ -65,8 +66,8 @@ nlohmann::json parse_header(Cursor& c, const std::string& bytes, const std::stri
   c.take_bytes(sizeof kMagic);
   const auto format = c.take<std::uint32_t>();
   if (format != StateArchive::kFormatVersion)
-    throw std::runtime_error(file + " is of state-file format " + std::to_string(format) + ", this build reads format " +
-                             std::to_string(StateArchive::kFormatVersion));
+    throw std::runtime_error(file + " is of state-file format " + std::to_string(format) +
+                             ", this build reads format " + std::to_string(StateArchive::kFormatVersion));
   const auto length = c.take<std::uint64_t>();
   nlohmann::json header = nlohmann::json::parse(c.take_bytes(length), nullptr, false);
   if (!header.is_object()) throw std::runtime_error(file + ": the state file's header is not a JSON object");
@@ -101,7 +102,8 @@ void write_file_atomically(const std::string& file, const std::string& bytes) {
     }
     done += static_cast<std::size_t>(n);
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) throw std::runtime_error("cannot sync " + temp + ": " + std::strerror(errno));
+  if (::fsync(fd) != 0 || ::close(fd) != 0)
+    throw std::runtime_error("cannot sync " + temp + ": " + std::strerror(errno));
   std::filesystem::rename(temp, file);
   sync_directory(std::filesystem::path(file).parent_path().string());
 }
@@ -177,7 +179,8 @@ void StateArchive::write(const std::string& file) const {
 const StateArchive::Entry& StateArchive::find(const std::string& name, Type type) const {
   auto it = entries_.find(scoped(name));
   if (it == entries_.end())
-    throw std::runtime_error(file_ + " has no entry '" + scoped(name) + "': it was written by a program that saves other state");
+    throw std::runtime_error(file_ + " has no entry '" + scoped(name) +
+                             "': it was written by a program that saves other state");
   if (it->second.type != type) throw std::runtime_error(file_ + ": entry '" + scoped(name) + "' is of another type");
   return it->second;
 }

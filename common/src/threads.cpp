@@ -1,5 +1,5 @@
 // Thread count of the compute kernels, see threads.hpp.
-#include "cosim/threads.hpp"
+#include "cosim/common/threads.hpp"
 
 #include <sched.h>
 

@@ -1,9 +1,9 @@
 // The case file's "air" section and the participants' deprecated air keys
 // (air_settings.hpp): the forms, the defaults of old cases, and errors that
 // name their JSON path.
-#include "cosim/air_settings.hpp"
-#include "cosim/recorder.hpp"
-#include "cosim/standard_atmosphere.hpp"
+#include "cosim/common/air_settings.hpp"
+#include "cosim/common/recorder.hpp"
+#include "cosim/common/standard_atmosphere.hpp"
 
 #include <gtest/gtest.h>
 
@@ -32,7 +32,8 @@ std::string participant_error(const std::string& text, const std::string& key, b
   try {
     ParticipantAir air(CaseAir::parse(root));
     if (viscosity) air.kinematic_viscosity(root.section("fluid"), key, 1.5e-5);
-    else air.density(root.section("fluid"), key);
+    else
+      air.density(root.section("fluid"), key);
   } catch (const ConfigError& e) {
     return e.path();
   }
@@ -54,7 +55,8 @@ TEST(AirSection, AltitudeIsTheStandardAtmosphere) {
 }
 
 TEST(AirSection, DensityWithEitherViscosity) {
-  const CaseAir k = CaseAir::parse(parse(R"({"air": {"density_kg_per_m3": 1.225, "kinematic_viscosity_m2_per_s": 1.5e-5}})"));
+  const CaseAir k =
+      CaseAir::parse(parse(R"({"air": {"density_kg_per_m3": 1.225, "kinematic_viscosity_m2_per_s": 1.5e-5}})"));
   EXPECT_EQ(k.air.density, 1.225);
   EXPECT_EQ(k.air.kinematic_viscosity, 1.5e-5);
   EXPECT_DOUBLE_EQ(k.air.dynamic_viscosity, 1.225 * 1.5e-5);
@@ -81,9 +83,12 @@ TEST(AirSection, ErrorsNameThePath) {
             "air.kinematic_viscosity_m2_per_s");
   EXPECT_EQ(error_path(R"({"air": {"density_kg_per_m3": 1.0}})"), "air.kinematic_viscosity_m2_per_s");
   EXPECT_EQ(error_path(R"({"air": {"kinematic_viscosity_m2_per_s": 1e-5}})"), "air.density_kg_per_m3");
-  EXPECT_EQ(error_path(R"({"air": {"density_kg_per_m3": 1, "kinematic_viscosity_m2_per_s": 1e-5, "dynamic_viscosity_pa_s": 1e-5}})"),
-            "air.dynamic_viscosity_pa_s");
-  EXPECT_EQ(error_path(R"({"air": {"density_kg_per_m3": -1, "kinematic_viscosity_m2_per_s": 1e-5}})"), "air.density_kg_per_m3");
+  EXPECT_EQ(
+      error_path(
+          R"({"air": {"density_kg_per_m3": 1, "kinematic_viscosity_m2_per_s": 1e-5, "dynamic_viscosity_pa_s": 1e-5}})"),
+      "air.dynamic_viscosity_pa_s");
+  EXPECT_EQ(error_path(R"({"air": {"density_kg_per_m3": -1, "kinematic_viscosity_m2_per_s": 1e-5}})"),
+            "air.density_kg_per_m3");
   EXPECT_EQ(error_path(R"({"air": {"altitude_m": 3000, "temperature_k": 270}})"), "air.temperature_k");
   EXPECT_EQ(error_path(R"({"air": {}})"), "air.density_kg_per_m3");
   EXPECT_EQ(error_path(R"({"air": 3000})"), "air");
@@ -123,8 +128,9 @@ TEST(ParticipantAir, TheAirSectionWinsAndAgreeingKeysAreAccepted) {
 }
 
 TEST(ParticipantAir, DisagreeingKeyIsRefusedNamingItsPath) {
-  EXPECT_EQ(participant_error(R"({"air": {"altitude_m": 3000}, "fluid": {"density_kg_per_m3": 1.225}})", "density_kg_per_m3"),
-            "fluid.density_kg_per_m3");
+  EXPECT_EQ(
+      participant_error(R"({"air": {"altitude_m": 3000}, "fluid": {"density_kg_per_m3": 1.225}})", "density_kg_per_m3"),
+      "fluid.density_kg_per_m3");
   EXPECT_EQ(participant_error(R"({"air": {"density_kg_per_m3": 1.225, "kinematic_viscosity_m2_per_s": 1.5e-5},
                                   "fluid": {"kinematic_viscosity_m2_per_s": 1.6e-5}})",
                               "kinematic_viscosity_m2_per_s", true),
@@ -132,7 +138,8 @@ TEST(ParticipantAir, DisagreeingKeyIsRefusedNamingItsPath) {
   EXPECT_EQ(participant_error(R"({"air": {"altitude_m": 0}, "fluid": {"density_kg_per_m3": 1.2249991558877}})",
                               "density_kg_per_m3"),
             "(no error)");
-  EXPECT_EQ(participant_error(R"({"fluid": {"density_kg_per_m3": 0}})", "density_kg_per_m3"), "fluid.density_kg_per_m3");
+  EXPECT_EQ(participant_error(R"({"fluid": {"density_kg_per_m3": 0}})", "density_kg_per_m3"),
+            "fluid.density_kg_per_m3");
 }
 
 // One participant reading the density twice (the structure's drag and the

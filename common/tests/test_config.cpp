@@ -1,5 +1,5 @@
 // Case-file validation: every error names the JSON path of the bad key.
-#include "cosim/config.hpp"
+#include "cosim/common/config.hpp"
 
 #include <gtest/gtest.h>
 
@@ -106,8 +106,8 @@ TEST(Config, DeprecatedUnitSpellingIsReadUnderItsCurrentName) {
   EXPECT_EQ(error_path([&] { wrong.section("structure").real("initial_velocity_m_per_s"); }),
             "structure.initial_velocity_m_s");
 
-  Config both = Config::from_json(
-      json::parse(R"({"structure": {"initial_velocity_m_s": -1, "initial_velocity_m_per_s": -2}})"));
+  Config both =
+      Config::from_json(json::parse(R"({"structure": {"initial_velocity_m_s": -1, "initial_velocity_m_per_s": -2}})"));
   EXPECT_EQ(error_path([&] { both.section("structure").real("initial_velocity_m_per_s"); }),
             "structure.initial_velocity_m_s");
 

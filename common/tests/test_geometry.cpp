@@ -1,5 +1,5 @@
 // Analytic meridians: arc length and rates against closed forms.
-#include "cosim/geometry.hpp"
+#include "cosim/common/geometry.hpp"
 
 #include <gtest/gtest.h>
 

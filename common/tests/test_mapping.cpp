@@ -1,6 +1,6 @@
 // Lagrange mapping along arc length: exact for polynomials up to its degree,
 // and only up to it.
-#include "cosim/mapping.hpp"
+#include "cosim/common/mapping.hpp"
 
 #include <gtest/gtest.h>
 

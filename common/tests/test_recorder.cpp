@@ -1,7 +1,7 @@
 // The HDF5 recorder: rows appended are read back exactly, also from a file
 // whose writer has not closed it yet (a run that stops early).
-#include "cosim/recorder.hpp"
-#include "cosim/shape_sequence.hpp"
+#include "cosim/common/recorder.hpp"
+#include "cosim/common/shape_sequence.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // U.S. Standard Atmosphere, 1976 (NOAA-S/T 76-1562, NASA-TM-X-74335), Table I
 // (geometric altitude, SI units) and the layer-base values of its Table 4, each
 // to the precision the table prints (half a unit of its last digit).
-#include "cosim/standard_atmosphere.hpp"
+#include "cosim/common/standard_atmosphere.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,11 +20,11 @@ void expect_printed(double value, double table, double last_digit, const char* w
 }
 
 struct Row {
-  double z;                          // geometric altitude [m]
-  double T, T_digit;                 // temperature [K] and its last printed digit
-  double P, P_digit;                 // pressure [Pa]
-  double rho, rho_digit;             // density [kg/m^3]
-  double mu = 0, mu_digit = 0;       // dynamic viscosity [Pa s], when checked
+  double z;                     // geometric altitude [m]
+  double T, T_digit;            // temperature [K] and its last printed digit
+  double P, P_digit;            // pressure [Pa]
+  double rho, rho_digit;        // density [kg/m^3]
+  double mu = 0, mu_digit = 0;  // dynamic viscosity [Pa s], when checked
 };
 
 }  // namespace

@@ -1,8 +1,8 @@
 // Restart state files: what is saved is loaded bit for bit, a damaged or
 // foreign file is refused, and a recorder continued from a checkpoint's rows
 // holds exactly those rows and what follows.
-#include "cosim/recorder.hpp"
-#include "cosim/state_archive.hpp"
+#include "cosim/common/recorder.hpp"
+#include "cosim/common/state_archive.hpp"
 
 #include <gtest/gtest.h>
 
@@ -37,8 +37,9 @@ struct Members {
 
 TEST(StateArchive, SavedMembersLoadBitForBit) {
   const std::string file = temp_file("state-archive");
-  Members saved{0.1 + 0.2, 123456789012L, true, {1.0 / 3.0, -0.0, std::numeric_limits<double>::denorm_min(), 1e308},
-                {-1, 7}, "a note, with spaces"};
+  Members saved{0.1 + 0.2, 123456789012L,
+                true,      {1.0 / 3.0, -0.0, std::numeric_limits<double>::denorm_min(), 1e308},
+                {-1, 7},   "a note, with spaces"};
   cosim::StateArchive out = cosim::StateArchive::for_saving();
   out.header()["step"] = 42;
   saved.archive(out);

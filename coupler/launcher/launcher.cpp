@@ -1,10 +1,10 @@
 #include "launcher.hpp"
 
-#include "cosim/air_settings.hpp"
-#include "cosim/interrupt.hpp"
-#include "cosim/messages.hpp"
-#include "cosim/restart.hpp"
-#include "cosim/run_status.hpp"
+#include "cosim/common/air_settings.hpp"
+#include "cosim/common/interrupt.hpp"
+#include "cosim/coupler/restart.hpp"
+#include "cosim/coupler/run_status.hpp"
+#include "cosim/proto/messages.hpp"
 #include "processes.hpp"
 #include "run_directory.hpp"
 
@@ -45,7 +45,7 @@ struct Child {
   int status = 0;  // exit code, or 128 + signal
   Clock::time_point ended;
   bool stopped_by_launcher = false;
-  bool frozen = false;  // it was stopped (SIGSTOP, a debugger) when the launcher ended it
+  bool frozen = false;              // it was stopped (SIGSTOP, a debugger) when the launcher ended it
   std::optional<RunStatus> report;  // its final status message, if it sent one
 };
 
@@ -160,7 +160,8 @@ std::string log_excerpt(const std::string& file, std::size_t max_lines = 6) {
 std::string format_duration(double s) {
   char buf[32];
   if (s < 60) std::snprintf(buf, sizeof buf, "%.1f s", s);
-  else std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
   return buf;
 }
 
@@ -251,7 +252,7 @@ void stop(std::vector<Child*> children, double grace) {
 // removed or replaced during the run, or a record file gone (our
 // participants, which send a final status, write ROLE.h5 there, docs/OUTPUT.md).
 std::string records_lost(const std::string& dir, const struct stat& at_start) {
-  struct stat now{};
+  struct stat now {};
   if (::stat(dir.c_str(), &now) != 0) return "the run directory " + dir + " was removed during the run";
   if (now.st_dev != at_start.st_dev || now.st_ino != at_start.st_ino)
     return "the run directory " + dir + " was replaced during the run";
@@ -282,8 +283,8 @@ CaseSummary validate_case(const Config& root) {
     try {
       (void)free_tcp_port(c.coupling.host);
     } catch (const std::exception&) {
-      throw root.optional_section("coupling").error("host", "'" + c.coupling.host +
-                                                                "' cannot be bound here: not an address of this machine");
+      throw root.optional_section("coupling")
+          .error("host", "'" + c.coupling.host + "' cannot be bound here: not an address of this machine");
     }
   }
   for (const char* role : {"fluid", "structure"}) {
@@ -291,8 +292,8 @@ CaseSummary validate_case(const Config& root) {
     std::string name = section.string("executable");
     std::string path = find_executable(name);
     if (path.empty())
-      throw section.error("executable", "'" + name + "' is not an executable here, next to cosim (" +
-                                            self_directory() + ") or on PATH");
+      throw section.error("executable", "'" + name + "' is not an executable here, next to cosim (" + self_directory() +
+                                            ") or on PATH");
     (std::string(role) == "fluid" ? c.fluid_executable : c.structure_executable) = path;
     root.accept_subtree(role);  // its keys are the participant's to validate
   }
@@ -310,11 +311,11 @@ std::string validate_participants(const CaseSummary& c, const std::string& case_
   for (const std::string& exe : {c.fluid_executable, c.structure_executable}) {
     std::string text;
     const int status = run_captured({exe, "--case", case_file, "--validate"},
-                                     {{"COSIM_CASE_DIR", case_dir}, {"COSIM_CASE_NAME", shown_case_file}}, text);
+                                    {{"COSIM_CASE_DIR", case_dir}, {"COSIM_CASE_NAME", shown_case_file}}, text);
     if (status != 0) {
-      messages += text.empty() ? fs::path(exe).filename().string() + " rejected the case (" +
-                                     describe_status(status) + ")\n"
-                               : text;
+      messages += text.empty()
+                      ? fs::path(exe).filename().string() + " rejected the case (" + describe_status(status) + ")\n"
+                      : text;
     } else {
       // Its report of the air for the check below; its warnings (deprecated keys) to the user.
       std::istringstream lines(text);
@@ -345,10 +346,14 @@ std::string checkpoint_to_continue(const std::string& run_dir, const Config& roo
                              " at t = " + std::to_string(latest->t) + " s (" + latest->dir +
                              "): give a later end with --t-end");
   std::string why;
-  for (const auto& [role, exe] : {std::pair<std::string, std::string>{"fluid", c.fluid_executable},
-                                  {"structure", c.structure_executable}}) {
-    RestartIdentity here{role,          fs::path(exe).filename().string(), build_id_of(exe), source_description(),
-                         case_hash(root.document()), proto::kVersion};
+  for (const auto& [role, exe] :
+       {std::pair<std::string, std::string>{"fluid", c.fluid_executable}, {"structure", c.structure_executable}}) {
+    RestartIdentity here{role,
+                         fs::path(exe).filename().string(),
+                         build_id_of(exe),
+                         source_description(),
+                         case_hash(root.document()),
+                         proto::kVersion};
     const nlohmann::json& part = latest->manifest["parts"].value(role, nlohmann::json::object());
     const std::string differs = restart_mismatch(part, here);
     if (!differs.empty()) why += "\n  the " + role + "'s part: " + differs;
@@ -376,14 +381,29 @@ int launch(const CaseSummary& c, const LaunchOptions& o) {
   progress.set(zmq::sockopt::linger, 0);
   progress.bind(progress_endpoint);
 
-  std::map<std::string, std::string> env = {{"COSIM_RUN_TOKEN", make_run_token()},
-                                            {"COSIM_PROGRESS", progress_endpoint},
-                                            {"COSIM_CASE_DIR", o.case_dir}};
+  std::map<std::string, std::string> env = {
+      {"COSIM_RUN_TOKEN", make_run_token()}, {"COSIM_PROGRESS", progress_endpoint}, {"COSIM_CASE_DIR", o.case_dir}};
   ProgressLine line(c.run.t_start, c.run.t_end);
-  Child fluid{"fluid", fs::path(c.fluid_executable).filename().string(), o.run_dir + "/fluid.log", -1, false, 0, {},
-              false, false, std::nullopt};
-  Child structure{"structure", fs::path(c.structure_executable).filename().string(), o.run_dir + "/structure.log",
-                  -1, false, 0, {}, false, false, std::nullopt};
+  Child fluid{"fluid",
+              fs::path(c.fluid_executable).filename().string(),
+              o.run_dir + "/fluid.log",
+              -1,
+              false,
+              0,
+              {},
+              false,
+              false,
+              std::nullopt};
+  Child structure{"structure",
+                  fs::path(c.structure_executable).filename().string(),
+                  o.run_dir + "/structure.log",
+                  -1,
+                  false,
+                  0,
+                  {},
+                  false,
+                  false,
+                  std::nullopt};
   std::vector<Child*> children{&fluid, &structure};
   // A progress report updates the line; a final status belongs to its sender.
   bool have_report = false;
@@ -400,8 +420,7 @@ int launch(const CaseSummary& c, const LaunchOptions& o) {
         line.update(j);
         have_report = true;
       }
-    } catch (...) {
-    }
+    } catch (...) {}
   };
   // Over tcp, anyone who can reach the port could connect: each side gets a
   // CURVE key pair of this run and the peer's public key (in its environment,
@@ -416,7 +435,8 @@ int launch(const CaseSummary& c, const LaunchOptions& o) {
   if (curve) {
     if (!zmq_has("curve")) throw std::runtime_error("coupling.curve: this libzmq has no CURVE support (set it false)");
     char fluid_public[41], fluid_secret[41], structure_public[41], structure_secret[41];
-    if (zmq_curve_keypair(fluid_public, fluid_secret) != 0 || zmq_curve_keypair(structure_public, structure_secret) != 0)
+    if (zmq_curve_keypair(fluid_public, fluid_secret) != 0 ||
+        zmq_curve_keypair(structure_public, structure_secret) != 0)
       throw std::runtime_error("cannot make CURVE key pairs");
     fluid_env["COSIM_CURVE_SECRET_KEY"] = fluid_secret;
     fluid_env["COSIM_CURVE_PUBLIC_KEY"] = fluid_public;
@@ -444,7 +464,7 @@ int launch(const CaseSummary& c, const LaunchOptions& o) {
             << (curve ? " (CURVE)" : "") << "\ncosim: run directory " << o.run_dir << std::endl;
   if (!o.restart_dir.empty()) std::cout << "cosim: continuing from " << o.restart_dir << std::endl;
 
-  struct stat run_dir_at_start{};
+  struct stat run_dir_at_start {};
   ::stat(o.run_dir.c_str(), &run_dir_at_start);
   const auto t0 = Clock::now();
   auto last_print = t0 - std::chrono::seconds(1);
@@ -458,8 +478,7 @@ int launch(const CaseSummary& c, const LaunchOptions& o) {
     zmq::pollitem_t items[] = {{progress.handle(), 0, ZMQ_POLLIN, 0}};
     try {
       zmq::poll(items, 1, std::chrono::milliseconds(100));
-    } catch (const zmq::error_t&) {
-    }
+    } catch (const zmq::error_t&) {}
     zmq::message_t report;
     while (progress.recv(report, zmq::recv_flags::dontwait)) take(report);
     auto now = Clock::now();
@@ -482,8 +501,7 @@ int launch(const CaseSummary& c, const LaunchOptions& o) {
       Child* survivor = first_failure == &fluid ? &structure : &fluid;
       if (survivor->running) {
         bool unresponsive = timed_out(*first_failure) || is_stopped(survivor->pid);
-        if (unresponsive)
-          stop({survivor}, unresponsive_grace);
+        if (unresponsive) stop({survivor}, unresponsive_grace);
         else if (std::chrono::duration<double>(now - first_failure->ended).count() > survivor_grace)
           stop({survivor}, 3.0);
       }
@@ -548,7 +566,8 @@ int launch(const CaseSummary& c, const LaunchOptions& o) {
     if (child->report->values.empty()) continue;
     std::cout << who;
     const char* separator = "";
-    for (const auto& [name, value] : child->report->values) std::cout << separator << name << " = " << value, separator = ", ";
+    for (const auto& [name, value] : child->report->values)
+      std::cout << separator << name << " = " << value, separator = ", ";
     std::cout << "\n";
   }
   std::cout << "cosim: results in " << o.run_dir << std::endl;

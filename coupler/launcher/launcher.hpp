@@ -2,9 +2,9 @@
 // two participants, shows their progress and stops them together.
 #pragma once
 
-#include "cosim/config.hpp"
-#include "cosim/coupling_settings.hpp"
-#include "cosim/run_settings.hpp"
+#include "cosim/common/config.hpp"
+#include "cosim/common/run_settings.hpp"
+#include "cosim/coupler/coupling_settings.hpp"
 
 #include <string>
 #include <vector>
@@ -24,7 +24,7 @@ CaseSummary validate_case(const Config& root);
 
 // Runs `EXE --case FILE --validate` for both participants; returns their
 // messages (empty when both accept the case), and a message naming both paths
-// when the air the two report reading differs (cosim/air_settings.hpp).
+// when the air the two report reading differs (cosim/common/air_settings.hpp).
 // `shown_case_file` is the name their messages give the case: the user's file,
 // not the resolved copy they read (environment COSIM_CASE_NAME).
 std::string validate_participants(const CaseSummary& c, const std::string& resolved_case_file,

@@ -13,7 +13,7 @@
 // Exit status: 0 done, 1 a participant failed, 2 bad usage or case file,
 // 130 interrupted. A sweep (sweep.hpp) runs `cosim run` at each point of a
 // parameter study, N at a time; exit 1 when a point failed.
-#include "cosim/interrupt.hpp"
+#include "cosim/common/interrupt.hpp"
 #include "launcher.hpp"
 #include "run_directory.hpp"
 #include "sweep.hpp"
@@ -94,8 +94,8 @@ int sweep_main(int argc, char** argv) {
       return 2;
     }
   }
-  const bool slurm_keys = !slurm_options.partition.empty() || !slurm_options.time_limit.empty() ||
-                          !slurm_options.sbatch_args.empty();
+  const bool slurm_keys =
+      !slurm_options.partition.empty() || !slurm_options.time_limit.empty() || !slurm_options.sbatch_args.empty();
   if ((slurm && local_only) || (!slurm && slurm_keys)) {
     std::cerr << "cosim: --partition, --time and --sbatch-arg go with --slurm; --jobs and --point without it\n";
     return 2;
@@ -218,8 +218,10 @@ int main(int argc, char** argv) {
   for (int i = 3; i < argc; ++i) {
     std::string arg = argv[i];
     if (arg == "--out" && i + 1 < argc && command == "run") out_dir = argv[++i];
-    else if (arg == "--set" && i + 1 < argc) overrides.push_back(argv[++i]);
-    else if (arg == "--overwrite" && command == "run") overwrite = true;
+    else if (arg == "--set" && i + 1 < argc)
+      overrides.push_back(argv[++i]);
+    else if (arg == "--overwrite" && command == "run")
+      overwrite = true;
     else {
       std::cerr << "cosim: unknown or incomplete argument '" << arg << "'\n";
       usage();

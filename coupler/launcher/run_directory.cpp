@@ -1,9 +1,9 @@
 #include "run_directory.hpp"
 
 #include <arpa/inet.h>
+#include <fcntl.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -35,9 +35,11 @@ void create_run_dir(const std::string& dir, bool overwrite) {
   if (exists) {
     const bool holds_run = fs::symlink_status(p / "case.json", ec).type() != fs::file_type::not_found;
     if (!holds_run && !fs::is_empty(p, ec))
-      throw std::runtime_error("'" + dir + "' is not empty and holds no run (no case.json): choose an empty or new --out");
+      throw std::runtime_error("'" + dir +
+                               "' is not empty and holds no run (no case.json): choose an empty or new --out");
     if (holds_run && !overwrite)
-      throw std::runtime_error("run directory '" + dir + "' already holds a run; choose another --out or add --overwrite");
+      throw std::runtime_error("run directory '" + dir +
+                               "' already holds a run; choose another --out or add --overwrite");
   }
   fs::create_directories(p, ec);
   if (ec) throw std::runtime_error("cannot create run directory '" + dir + "': " + ec.message());

@@ -1,8 +1,8 @@
 // cosim sweep, see sweep.hpp.
 #include "sweep.hpp"
 
-#include "cosim/interrupt.hpp"
-#include "cosim/threads.hpp"
+#include "cosim/common/interrupt.hpp"
+#include "cosim/common/threads.hpp"
 #include "processes.hpp"
 
 #include <signal.h>
@@ -258,8 +258,8 @@ namespace {
 // still to run (all, or `only`) and counts the finished ones in `skipped`.
 std::vector<const SweepPoint*> prepare_points(const SweepPlan& plan, const std::string& out_dir,
                                               const std::string& only, long& skipped) {
-  if (!only.empty() && std::none_of(plan.points.begin(), plan.points.end(),
-                                    [&](const SweepPoint& p) { return p.name == only; }))
+  if (!only.empty() &&
+      std::none_of(plan.points.begin(), plan.points.end(), [&](const SweepPoint& p) { return p.name == only; }))
     throw std::runtime_error("the sweep has no point " + only);
   fs::create_directories(out_dir);
   const std::string plan_file = out_dir + "/sweep.json";
@@ -267,8 +267,8 @@ std::vector<const SweepPoint*> prepare_points(const SweepPlan& plan, const std::
     nlohmann::json had = nlohmann::json::parse(in, nullptr, false);
     if (had.is_discarded() || had.value("parameters", nlohmann::json()) != plan.document["parameters"] ||
         had.value("set", nlohmann::json()) != plan.document.value("set", nlohmann::json()) ||
-        had.value("base_case", "") != plan.base_case || had.value("combine", "product") !=
-                                                            plan.document.value("combine", "product"))
+        had.value("base_case", "") != plan.base_case ||
+        had.value("combine", "product") != plan.document.value("combine", "product"))
       throw std::runtime_error(out_dir + " holds another sweep (" + plan_file + "): use another --out directory");
   } else {
     std::ofstream(plan_file + ".tmp") << plan.document.dump(1) << "\n";
@@ -283,7 +283,8 @@ std::vector<const SweepPoint*> prepare_points(const SweepPlan& plan, const std::
     if (std::ifstream in(record); in) {
       nlohmann::json had = nlohmann::json::parse(in, nullptr, false);
       if (had != wanted)
-        throw std::runtime_error(record + " was run with other values than the sweep file gives now: "
+        throw std::runtime_error(record +
+                                 " was run with other values than the sweep file gives now: "
                                  "use another --out directory, or remove it");
     }
     if (fs::exists(out_dir + "/" + p.name + "/summary.json")) {
@@ -310,8 +311,8 @@ int run_sweep(const SweepPlan& plan, const std::string& out_dir, int jobs, const
     throw std::runtime_error("cannot execute " + summarize + " (set COSIM_SCRIPTS to the scripts/ directory)");
   long skipped = 0, done = 0, failed = 0;
   std::vector<const SweepPoint*> pending = prepare_points(plan, out_dir, only_point, skipped);
-  std::cout << "sweep: " << plan.points.size() << " points into " << out_dir << ", " << skipped
-            << " already done, " << pending.size() << " to run, " << jobs << " at a time" << std::endl;
+  std::cout << "sweep: " << plan.points.size() << " points into " << out_dir << ", " << skipped << " already done, "
+            << pending.size() << " to run, " << jobs << " at a time" << std::endl;
 
   // The threads of each point's participants: the cores shared out among the jobs.
   const std::map<std::string, std::string> point_environment = sweep_point_environment(jobs);
@@ -335,9 +336,8 @@ int run_sweep(const SweepPlan& plan, const std::string& out_dir, int jobs, const
         left += std::max(0.0, per_point - std::chrono::duration<double>(now - j.started).count());
       eta = format_duration(left / std::max(1, jobs));
     }
-    std::cout << "sweep: " << done + skipped << "/" << plan.points.size() << " done, " << running.size()
-              << " running, " << failed << " failed, wall " << format_duration(wall) << ", ETA " << eta
-              << std::endl;
+    std::cout << "sweep: " << done + skipped << "/" << plan.points.size() << " done, " << running.size() << " running, "
+              << failed << " failed, wall " << format_duration(wall) << ", ETA " << eta << std::endl;
   };
   auto point_failed = [&](const Job& j, const std::string& why) {
     ++failed;
@@ -449,8 +449,7 @@ int submit_sweep_to_slurm(const SweepPlan& plan, const std::string& out_dir, con
   const int status = run_captured(argv, {}, reply);
   while (!reply.empty() && (reply.back() == '\n' || reply.back() == ' ')) reply.pop_back();
   if (status != 0) {
-    std::cerr << "cosim: sbatch " << script << " failed (" << describe_status(status) << "):\n"
-              << reply << "\n";
+    std::cerr << "cosim: sbatch " << script << " failed (" << describe_status(status) << "):\n" << reply << "\n";
     return 1;
   }
   std::cout << "sweep: " << reply << ": " << pending.size() << " points as a Slurm array (" << skipped

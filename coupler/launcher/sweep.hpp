@@ -7,7 +7,7 @@
 // (summary.json), so that a sweep never parses logs.
 #pragma once
 
-#include "cosim/config.hpp"
+#include "cosim/common/config.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -30,12 +30,12 @@ struct SweepPoint {
 };
 
 struct SweepPlan {
-  std::string base_case;                  // the base case file (absolute)
-  std::vector<std::string> fixed;         // "PATH=VALUE" applied to every point ("set")
+  std::string base_case;           // the base case file (absolute)
+  std::vector<std::string> fixed;  // "PATH=VALUE" applied to every point ("set")
   std::vector<SweepParameter> parameters;
-  bool zip = false;                       // "combine": "zip" (else "product")
+  bool zip = false;  // "combine": "zip" (else "product")
   std::vector<SweepPoint> points;
-  nlohmann::json document;                // the sweep file, base_case made absolute (DIR/sweep.json)
+  nlohmann::json document;  // the sweep file, base_case made absolute (DIR/sweep.json)
 };
 
 // Reads and checks a sweep file (every error names its JSON path; each

@@ -1,6 +1,6 @@
 #include "added_mass_correction.hpp"
 
-#include "cosim/participant.hpp"
+#include "cosim/coupler/participant.hpp"
 
 #include <algorithm>
 #include <cmath>

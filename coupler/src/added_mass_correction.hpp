@@ -9,10 +9,10 @@
 // the normal acceleration over the last window (0 before the first).
 #pragma once
 
-#include "cosim/adapters.hpp"
-#include "cosim/coupling_settings.hpp"
-#include "cosim/interface_state.hpp"
-#include "cosim/state_archive.hpp"
+#include "cosim/common/state_archive.hpp"
+#include "cosim/coupler/adapters.hpp"
+#include "cosim/coupler/coupling_settings.hpp"
+#include "cosim/coupler/interface_state.hpp"
 
 #include <vector>
 

@@ -63,10 +63,11 @@ void Checkpoints::write_manifest(const std::string& dir, const TimeWindow& w, bo
   // The fluid wrote its part before the message that brought this side here.
   const nlohmann::json fluid = StateArchive::read_header(checkpoint_part(dir, "fluid"));
   if (fluid.value("step", -1L) != w.step)
-    throw std::runtime_error("checkpoint " + dir + ": the fluid's part is of step " + fluid.value("step", nlohmann::json()).dump() +
-                             ", this side's of step " + std::to_string(w.step));
-  nlohmann::json manifest = {{"format", 1}, {"step", w.step}, {"t", w.t}, {"final", last},
-                             {"parts", {{"fluid", fluid}, {"structure", own}}}};
+    throw std::runtime_error("checkpoint " + dir + ": the fluid's part is of step " +
+                             fluid.value("step", nlohmann::json()).dump() + ", this side's of step " +
+                             std::to_string(w.step));
+  nlohmann::json manifest = {
+      {"format", 1}, {"step", w.step}, {"t", w.t}, {"final", last}, {"parts", {{"fluid", fluid}, {"structure", own}}}};
   write_file_atomically(checkpoint_manifest(dir), manifest.dump(2) + "\n");
 }
 
@@ -77,8 +78,7 @@ void Checkpoints::prune(long step) const {
     const std::string name = entry.path().filename().string();
     if (name.rfind("step-", 0) != 0) continue;
     const long s = std::strtol(name.c_str() + 5, nullptr, 10);
-    if (fs::exists(checkpoint_manifest(entry.path().string())))
-      complete[s] = entry.path().string();
+    if (fs::exists(checkpoint_manifest(entry.path().string()))) complete[s] = entry.path().string();
     else if (s < step)
       fs::remove_all(entry.path(), ec);  // torn by an earlier crash
   }

@@ -1,12 +1,12 @@
-// The engine's restart checkpoints (cosim/restart.hpp, docs/restart.md): when
+// The engine's restart checkpoints (cosim/coupler/restart.hpp, docs/restart.md): when
 // a window start is due for one, and the writing of this side's part (and, on
 // the structure side, the manifest that completes the checkpoint).
 #pragma once
 
-#include "cosim/coupling_scheme.hpp"
-#include "cosim/interface_state.hpp"
-#include "cosim/recorder.hpp"
-#include "cosim/state_archive.hpp"
+#include "cosim/common/recorder.hpp"
+#include "cosim/common/state_archive.hpp"
+#include "cosim/coupler/coupling_scheme.hpp"
+#include "cosim/coupler/interface_state.hpp"
 #include "time_window.hpp"
 
 #include <functional>

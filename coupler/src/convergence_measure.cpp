@@ -1,7 +1,7 @@
 #include "convergence_measure.hpp"
 
-#include "cosim/log.hpp"
-#include "cosim/participant.hpp"
+#include "cosim/common/log.hpp"
+#include "cosim/coupler/participant.hpp"
 
 #include <cmath>
 #include <string>
@@ -19,9 +19,9 @@ ConvergenceMeasure::Result ConvergenceMeasure::measure(const Eigen::VectorXd& x,
   const Eigen::VectorXd residual = x_tilde - x;
   Result result;
   result.rms = rms(residual);
-  const bool converged = iteration + 1 >= settings_.min_iterations &&
-                         (result.rms <= settings_.absolute_tolerance ||
-                          residual.norm() <= settings_.relative_tolerance * x_tilde.norm());
+  const bool converged =
+      iteration + 1 >= settings_.min_iterations &&
+      (result.rms <= settings_.absolute_tolerance || residual.norm() <= settings_.relative_tolerance * x_tilde.norm());
   if (converged) {
     result.verdict = Verdict::Converged;
   } else if (iteration + 1 >= settings_.max_iterations) {

@@ -8,7 +8,7 @@
 // (SOLVER_FAILURE) or accept the last iterate with a warning.
 #pragma once
 
-#include "cosim/coupling_settings.hpp"
+#include "cosim/coupler/coupling_settings.hpp"
 
 #include <Eigen/Dense>
 

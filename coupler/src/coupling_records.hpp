@@ -3,8 +3,8 @@
 // window start) and the iteration record (implicit scheme).
 #pragma once
 
-#include "cosim/interface_state.hpp"
-#include "cosim/recorder.hpp"
+#include "cosim/common/recorder.hpp"
+#include "cosim/coupler/interface_state.hpp"
 
 #include <vector>
 

@@ -1,4 +1,4 @@
-#include "cosim/coupling_settings.hpp"
+#include "cosim/coupler/coupling_settings.hpp"
 
 #include <arpa/inet.h>
 #include <netdb.h>
@@ -34,10 +34,10 @@ void check_endpoint(const Config& c, const std::string& endpoint, const std::str
     const auto colon = rest.rfind(':');
     const std::string host = colon == std::string::npos ? rest : rest.substr(0, colon);
     const std::string port = colon == std::string::npos ? "" : rest.substr(colon + 1);
-    if (host.empty() || port.empty())
-      throw c.error("endpoint", "'" + endpoint + "' is not tcp://HOST:PORT");
+    if (host.empty() || port.empty()) throw c.error("endpoint", "'" + endpoint + "' is not tcp://HOST:PORT");
     if (!is_ipv4_address(host) && !resolves(host))
-      throw c.error("endpoint", "'" + endpoint + "': host '" + host + "' is neither an IPv4 address nor a name that resolves");
+      throw c.error("endpoint",
+                    "'" + endpoint + "': host '" + host + "' is neither an IPv4 address nor a name that resolves");
     const bool digits = port.size() <= 5 && port.find_first_not_of("0123456789") == std::string::npos;
     if (!digits || std::stol(port) < 1 || std::stol(port) > 65535)
       throw c.error("endpoint", "'" + endpoint + "': port '" + port + "' is not in [1, 65535]");
@@ -65,8 +65,7 @@ ImplicitSettings parse_implicit(const Config& c) {
   s.extrapolation_order = static_cast<int>(c.integer_or("extrapolation_order", s.extrapolation_order, 0, 1));
   Config a = c.optional_section("acceleration");
   s.acceleration.type = a.string_or("type", s.acceleration.type, {"constant", "aitken", "iqn-ils"});
-  s.acceleration.relaxation =
-      a.real_or("relaxation", s.acceleration.relaxation, {0.0, 2.0, true, false});
+  s.acceleration.relaxation = a.real_or("relaxation", s.acceleration.relaxation, {0.0, 2.0, true, false});
   s.acceleration.reuse_steps = static_cast<int>(a.integer_or("reuse_steps", s.acceleration.reuse_steps, 0, 1000));
   s.acceleration.filter_epsilon = a.real_or("filter_epsilon", s.acceleration.filter_epsilon, {0.0, 1.0, true, true});
   return s;

@@ -17,12 +17,12 @@
 // checkpoint saves the engine's TimeWindow with each strategy's archive().
 #pragma once
 
-#include "cosim/adapters.hpp"
-#include "cosim/coupling_settings.hpp"
-#include "cosim/messages.hpp"
-#include "cosim/participant.hpp"
-#include "cosim/recorder.hpp"
-#include "cosim/state_archive.hpp"
+#include "cosim/common/recorder.hpp"
+#include "cosim/common/state_archive.hpp"
+#include "cosim/coupler/adapters.hpp"
+#include "cosim/coupler/coupling_settings.hpp"
+#include "cosim/coupler/participant.hpp"
+#include "cosim/proto/messages.hpp"
 #include "time_window.hpp"
 
 #include <memory>

@@ -36,8 +36,8 @@ class ExplicitStructure : public StructureStrategy {
   void record_open(const TimeWindow&) override {}
   void opened(StructureAdapter&) override {}
   void repeat(Participant& link, StructureAdapter&, const proto::Message& loads, const TimeWindow& w) override {
-    link.fail(proto::ErrorCode::UnexpectedType, describe(loads) + " repeats step " + std::to_string(w.step) +
-                                                    " of the explicit scheme");
+    link.fail(proto::ErrorCode::UnexpectedType,
+              describe(loads) + " repeats step " + std::to_string(w.step) + " of the explicit scheme");
   }
   void stamp_state(proto::Message&, const TimeWindow&) const override {}
   void closed(const TimeWindow&, long, const proto::Message&, const RunSettings&) override {}

@@ -10,7 +10,7 @@
 // from it.
 #pragma once
 
-#include "cosim/state_archive.hpp"
+#include "cosim/common/state_archive.hpp"
 
 #include <vector>
 

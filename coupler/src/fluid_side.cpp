@@ -13,12 +13,12 @@
 // at its start, the initial state (start() is given it again on a restart),
 // the scheme's and the solver's state. A restarted run loads them after
 // start() and goes on from that window.
-#include "cosim/coupling_scheme.hpp"
+#include "cosim/coupler/coupling_scheme.hpp"
 
 #include "checkpoints.hpp"
+#include "cosim/coupler/interface_messages.hpp"
 #include "coupling_records.hpp"
 #include "coupling_strategy.hpp"
-#include "cosim/interface_messages.hpp"
 #include "interface_checks.hpp"
 #include "wall_clock.hpp"
 
@@ -69,8 +69,7 @@ SchemeSummary run_fluid_side(const SchemeContext& c, FluidAdapter& solver) {
   scheme->create_records(c.recorder);
   solver_clock.start();
   solver.start(c.recorder, initial);
-  if (resume)
-    archive_solver_and_scheme(*resume, solver, *scheme);
+  if (resume) archive_solver_and_scheme(*resume, solver, *scheme);
   else
     dp = solver.loads().dp;  // at the start of the window
   solver_clock.stop();

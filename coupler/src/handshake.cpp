@@ -4,7 +4,7 @@
 // or REJECT with the code of the first check that failed. A version, scheme,
 // role, token, size or restart-step mismatch ends the run here, not at step 1000. Part of
 // Participant (participant.hpp); its receiving and timeouts are participant.cpp's.
-#include "cosim/participant.hpp"
+#include "cosim/coupler/participant.hpp"
 
 #include <string>
 
@@ -37,12 +37,12 @@ long Participant::handshake(long interface_size, const std::string& scheme, long
       fail(ErrorCode::UnexpectedType, std::string("expected ACCEPT, received ") + proto::to_string(reply.type));
     peer_name_ = reply.name;
     if (reply.version != version_)
-      fail(ErrorCode::VersionMismatch, "ACCEPT of version " + std::to_string(reply.version) + " for HELLO of version " +
-                                           std::to_string(version_));
+      fail(ErrorCode::VersionMismatch,
+           "ACCEPT of version " + std::to_string(reply.version) + " for HELLO of version " + std::to_string(version_));
     if (reply.role != peer_role) fail(ErrorCode::RoleMismatch, "peer accepted as '" + reply.role + "'");
     if (reply.count != interface_size)
-      fail(ErrorCode::SizeMismatch, "ACCEPT for " + std::to_string(reply.count) + " nodes, offered " +
-                                        std::to_string(interface_size));
+      fail(ErrorCode::SizeMismatch,
+           "ACCEPT for " + std::to_string(reply.count) + " nodes, offered " + std::to_string(interface_size));
   } else {
     Message hello;
     auto reject = [&](ErrorCode code, const std::string& text) {
@@ -66,9 +66,9 @@ long Participant::handshake(long interface_size, const std::string& scheme, long
              "this side couples with the " + scheme + " scheme (protocol version " + std::to_string(needed) +
                  "), the structure offered " + peer_scheme + " (version " + std::to_string(hello.version) + ")");
     if (hello.count < 2 || (interface_size > 0 && hello.count != interface_size))
-      reject(ErrorCode::SizeMismatch, "interface of " + std::to_string(hello.count) + " nodes" +
-                                          (interface_size > 0 ? ", expected " + std::to_string(interface_size)
-                                                              : std::string(", needs >= 2")));
+      reject(ErrorCode::SizeMismatch,
+             "interface of " + std::to_string(hello.count) + " nodes" +
+                 (interface_size > 0 ? ", expected " + std::to_string(interface_size) : std::string(", needs >= 2")));
     const long peer_restart = hello.restart_step.value_or(-1);
     auto restart_text = [](long step) {
       return step >= 0 ? "restarts from the checkpoint of step " + std::to_string(step) : std::string("starts anew");

@@ -6,9 +6,9 @@
 #include "coupling_strategy.hpp"
 
 #include "convergence_measure.hpp"
+#include "cosim/common/log.hpp"
+#include "cosim/coupler/acceleration.hpp"
 #include "coupling_records.hpp"
-#include "cosim/acceleration.hpp"
-#include "cosim/log.hpp"
 #include "extrapolation.hpp"
 
 #include <Eigen/Dense>
@@ -103,7 +103,7 @@ class ImplicitFluid : public FluidStrategy {
   LoadsExtrapolation extrapolation_;
   std::unique_ptr<Acceleration> acceleration_;
   std::unique_ptr<IterationRecord> record_;
-  long last_iterations_ = 0;   // of the last closed window
+  long last_iterations_ = 0;    // of the last closed window
   double last_residual_ = 0.0;  // [Pa] RMS of its last residual
 };
 
@@ -134,8 +134,7 @@ class ImplicitStructure : public StructureStrategy {
       link.fail(ErrorCode::StepMismatch, describe(loads) + " has iteration " + std::to_string(k) + " (" +
                                              loads.decision + "), expected iteration " +
                                              std::to_string(w.iteration + 1) + " (CONTINUE)");
-    if (!same_time(loads.dt, w.dt))
-      link.fail(ErrorCode::TimeMismatch, describe(loads) + " changes dt within the step");
+    if (!same_time(loads.dt, w.dt)) link.fail(ErrorCode::TimeMismatch, describe(loads) + " changes dt within the step");
     solver.restore_checkpoint();
   }
 

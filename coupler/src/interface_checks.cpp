@@ -1,6 +1,6 @@
 #include "interface_checks.hpp"
 
-#include "cosim/participant.hpp"
+#include "cosim/coupler/participant.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 // this side's SOLVER_FAILURE, not the peer's NON_FINITE).
 #pragma once
 
-#include "cosim/interface_state.hpp"
+#include "cosim/coupler/interface_state.hpp"
 
 #include <vector>
 

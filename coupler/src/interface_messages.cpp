@@ -1,4 +1,4 @@
-#include "cosim/interface_messages.hpp"
+#include "cosim/coupler/interface_messages.hpp"
 
 namespace cosim {
 

@@ -1,15 +1,15 @@
-#include "cosim/participant.hpp"
+#include "cosim/coupler/participant.hpp"
 
-#include "cosim/interrupt.hpp"
+#include "cosim/common/interrupt.hpp"
 
 #include <zmq.h>
 #include <zmq_addon.hpp>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <cmath>
 #include <sstream>
 #include <thread>
 
@@ -22,7 +22,10 @@ using proto::MessageType;
 const char* to_string(Role r) { return r == Role::Fluid ? "fluid" : "structure"; }
 
 CouplingError::CouplingError(ErrorCode code, const std::string& text, bool from_peer)
-    : std::runtime_error(std::string(proto::to_string(code)) + ": " + text), code_(code), text_(text), from_peer_(from_peer) {}
+    : std::runtime_error(std::string(proto::to_string(code)) + ": " + text),
+      code_(code),
+      text_(text),
+      from_peer_(from_peer) {}
 
 bool same_time(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(a)); }
 
@@ -74,8 +77,7 @@ Participant::Participant(ParticipantOptions options)
     socket_.set(zmq::sockopt::curve_secretkey, options_.secret_key);
   }
   try {
-    if (options_.role == Role::Fluid)
-      socket_.bind(options_.endpoint);
+    if (options_.role == Role::Fluid) socket_.bind(options_.endpoint);
     else
       socket_.connect(options_.endpoint);
   } catch (const zmq::error_t& e) {
@@ -129,11 +131,11 @@ void curve_keys_from_environment(ParticipantOptions& o) {
   const int given = (secret && *secret) + (own && *own) + (peer && *peer);
   if (given == 0) return;
   if (given != 3)
-    throw CouplingError(ErrorCode::BadToken, "CURVE needs COSIM_CURVE_SECRET_KEY, COSIM_CURVE_PUBLIC_KEY and "
-                                             "COSIM_CURVE_PEER_KEY, not some of them");
+    throw CouplingError(ErrorCode::BadToken,
+                        "CURVE needs COSIM_CURVE_SECRET_KEY, COSIM_CURVE_PUBLIC_KEY and "
+                        "COSIM_CURVE_PEER_KEY, not some of them");
   for (const char* k : {secret, own, peer})
-    if (std::strlen(k) != 40)
-      throw CouplingError(ErrorCode::BadToken, "a COSIM_CURVE_* key is not 40 Z85 characters");
+    if (std::strlen(k) != 40) throw CouplingError(ErrorCode::BadToken, "a COSIM_CURVE_* key is not 40 Z85 characters");
   o.secret_key = secret, o.public_key = own, o.peer_key = peer;
 }
 
@@ -163,8 +165,7 @@ void Participant::send_error(ErrorCode code, const std::string& text) noexcept {
     // Best effort: a live peer's connection takes it at once; a lost peer's
     // never will, and this side must not wait a second for it as it closes.
     socket_.set(zmq::sockopt::linger, 100);
-  } catch (...) {
-  }
+  } catch (...) {}
 }
 
 // Sends without blocking; while the peer cannot take the message, waits in
@@ -186,12 +187,12 @@ void Participant::send(Message m) {
     }
     if (interrupted()) fail(ErrorCode::Interrupted, "stopped by signal");
     if (peer_disconnected() && connected_)
-      throw CouplingError(ErrorCode::PeerLost, peer_name_ + " closed the connection while this side sent " +
-                                                   proto::to_string(m.type));
+      throw CouplingError(ErrorCode::PeerLost,
+                          peer_name_ + " closed the connection while this side sent " + proto::to_string(m.type));
     auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - clock::now()).count();
     if (left <= 0)
-      throw CouplingError(ErrorCode::Timeout, std::string("could not send ") + proto::to_string(m.type) +
-                                                  " within " + format_seconds(options_.timeout));
+      throw CouplingError(ErrorCode::Timeout, std::string("could not send ") + proto::to_string(m.type) + " within " +
+                                                  format_seconds(options_.timeout));
     try {
       zmq::poll(items, 1, std::chrono::milliseconds(std::clamp<long>(left, 1, 100)));
     } catch (const zmq::error_t& e) {
@@ -263,8 +264,9 @@ Message Participant::receive_any(double timeout, const Describe& what) {
       // The connection of the first message (the HELLO) is the peer's.
       if (!connected_ && !frames.empty()) peer_fd_ = frames[0].get(ZMQ_SRCFD);
       proto::Decoded d = proto::decode(frames);
-      if (!d.ok()) fail(d.error.code, "malformed message from " + peer_name_ + " while waiting for " + what() + ": " +
-                                          d.error.text);
+      if (!d.ok())
+        fail(d.error.code,
+             "malformed message from " + peer_name_ + " while waiting for " + what() + ": " + d.error.text);
       if (d.message->type == MessageType::Error)
         throw CouplingError(d.message->code, peer_name_ + " stopped: " + d.message->text, true);
       if (connected_ && d.message->version != version_)

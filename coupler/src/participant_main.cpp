@@ -1,13 +1,13 @@
-#include "cosim/participant_main.hpp"
+#include "cosim/coupler/participant_main.hpp"
 
-#include "cosim/coupling_settings.hpp"
-#include "cosim/coupling_scheme.hpp"
-#include "cosim/interrupt.hpp"
-#include "cosim/log.hpp"
-#include "cosim/restart.hpp"
-#include "cosim/run_status.hpp"
-#include "cosim/state_archive.hpp"
 #include "checkpoints.hpp"
+#include "cosim/common/interrupt.hpp"
+#include "cosim/common/log.hpp"
+#include "cosim/common/state_archive.hpp"
+#include "cosim/coupler/coupling_scheme.hpp"
+#include "cosim/coupler/coupling_settings.hpp"
+#include "cosim/coupler/restart.hpp"
+#include "cosim/coupler/run_status.hpp"
 #include "wall_clock.hpp"
 
 #include <cstdlib>
@@ -124,7 +124,8 @@ int participant_main(int argc, char** argv, const std::string& program, Role rol
     try {
       resume.emplace(StateArchive::load(checkpoint_part(args.restart_dir, role_name)));
       const std::string why = restart_mismatch(resume->header(), restart.identity);
-      if (!why.empty()) throw std::runtime_error("checkpoint " + args.restart_dir + " cannot continue this run: " + why);
+      if (!why.empty())
+        throw std::runtime_error("checkpoint " + args.restart_dir + " cannot continue this run: " + why);
       restart.resume = &*resume;
     } catch (const std::exception& e) {
       log::error(e.what());
@@ -163,8 +164,8 @@ int participant_main(int argc, char** argv, const std::string& program, Role rol
       if (!e.from_peer()) link.send_error(e.code(), e.text());
       // A cause or the consequence of the peer's failure (the launcher reads it
       // from the status): its ERROR, its lost connection, or its silence.
-      bool consequence = e.from_peer() || e.code() == proto::ErrorCode::PeerLost ||
-                         e.code() == proto::ErrorCode::Timeout;
+      bool consequence =
+          e.from_peer() || e.code() == proto::ErrorCode::PeerLost || e.code() == proto::ErrorCode::Timeout;
       log::error(std::string(consequence ? "caused by the peer: " : "") + e.what());
       failed(e.code() == proto::ErrorCode::Interrupted ? 130 : 1, e.code(), e.text(), consequence);
       solver->finish();
@@ -198,17 +199,17 @@ int participant_main(int argc, char** argv, const std::string& program, Role rol
 }  // namespace
 
 int structure_main(int argc, char** argv, const std::string& program, const StructureFactory& make) {
-  return participant_main<StructureAdapter>(
-      argc, argv, program, Role::Structure, make,
-      [](const SchemeContext& c, StructureAdapter& solver) {
-        solver.start(c.recorder);
-        return run_structure_side(c, solver);
-      });
+  return participant_main<StructureAdapter>(argc, argv, program, Role::Structure, make,
+                                            [](const SchemeContext& c, StructureAdapter& solver) {
+                                              solver.start(c.recorder);
+                                              return run_structure_side(c, solver);
+                                            });
 }
 
 int fluid_main(int argc, char** argv, const std::string& program, const FluidFactory& make) {
-  return participant_main<FluidAdapter>(argc, argv, program, Role::Fluid, make,
-                                        [](const SchemeContext& c, FluidAdapter& solver) { return run_fluid_side(c, solver); });
+  return participant_main<FluidAdapter>(
+      argc, argv, program, Role::Fluid, make,
+      [](const SchemeContext& c, FluidAdapter& solver) { return run_fluid_side(c, solver); });
 }
 
 }  // namespace cosim

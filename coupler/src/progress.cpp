@@ -1,4 +1,4 @@
-#include "cosim/progress.hpp"
+#include "cosim/coupler/progress.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -25,8 +25,7 @@ void ProgressReporter::report(long step, double t, double dt, const ProgressValu
   std::string text = j.dump();
   try {
     (void)socket_->send(zmq::buffer(text), zmq::send_flags::dontwait);
-  } catch (const zmq::error_t&) {
-  }
+  } catch (const zmq::error_t&) {}
 }
 
 void ProgressReporter::final_status(const nlohmann::json& status) {
@@ -37,8 +36,7 @@ void ProgressReporter::final_status(const nlohmann::json& status) {
     socket_->set(zmq::sockopt::sndtimeo, 1000);
     socket_->set(zmq::sockopt::linger, 1000);
     (void)socket_->send(zmq::buffer(text), zmq::send_flags::none);
-  } catch (const zmq::error_t&) {
-  }
+  } catch (const zmq::error_t&) {}
 }
 
 }  // namespace cosim

@@ -1,7 +1,7 @@
-#include "cosim/restart.hpp"
+#include "cosim/coupler/restart.hpp"
 
-#include "cosim/messages.hpp"
-#include "cosim/state_archive.hpp"
+#include "cosim/common/state_archive.hpp"
+#include "cosim/proto/messages.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -56,8 +56,8 @@ RestartIdentity RestartIdentity::of_this_process(const std::string& role, const 
 }
 
 nlohmann::json RestartIdentity::to_json() const {
-  return {{"role", role},           {"program", program},   {"build", build},
-          {"source", source},       {"case", case_hash},    {"protocol_version", protocol_version}};
+  return {{"role", role},     {"program", program}, {"build", build},
+          {"source", source}, {"case", case_hash},  {"protocol_version", protocol_version}};
 }
 
 std::string checkpoints_dir(const std::string& run_dir) { return run_dir + "/checkpoints"; }

@@ -1,21 +1,19 @@
-#include "cosim/run_status.hpp"
+#include "cosim/coupler/run_status.hpp"
 
 #include <algorithm>
 #include <sstream>
 
 namespace cosim {
 
-double RunStatus::wall_other() const {
-  return std::max(0.0, wall_total - summary.wall_solver - summary.wall_coupling);
-}
+double RunStatus::wall_other() const { return std::max(0.0, wall_total - summary.wall_solver - summary.wall_coupling); }
 
 std::string RunStatus::summary_line() const {
   std::ostringstream line;
   line << summary.steps << " steps to t = " << summary.t_end << " s; wall time in solver " << summary.wall_solver
        << " s, in coupling " << summary.wall_coupling << " s";
   if (scheme == "implicit" && summary.steps > 0)
-    line << "; " << summary.iterations << " coupling iterations ("
-         << double(summary.iterations) / double(summary.steps) << " per step)";
+    line << "; " << summary.iterations << " coupling iterations (" << double(summary.iterations) / double(summary.steps)
+         << " per step)";
   line << "; other " << wall_other() << " s of " << wall_total << " s";
   return line.str();
 }

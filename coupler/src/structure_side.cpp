@@ -14,13 +14,13 @@
 // then on disk, and this side's completes the checkpoint (the manifest). A
 // restarted run loads its part after start() and before the handshake, and
 // sends the state of that window's start as its first STATE.
-#include "cosim/coupling_scheme.hpp"
+#include "cosim/coupler/coupling_scheme.hpp"
 
 #include "added_mass_correction.hpp"
 #include "checkpoints.hpp"
+#include "cosim/coupler/interface_messages.hpp"
 #include "coupling_records.hpp"
 #include "coupling_strategy.hpp"
-#include "cosim/interface_messages.hpp"
 #include "interface_checks.hpp"
 #include "wall_clock.hpp"
 

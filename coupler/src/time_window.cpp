@@ -1,6 +1,6 @@
 #include "time_window.hpp"
 
-#include "cosim/participant.hpp"
+#include "cosim/coupler/participant.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,12 +16,13 @@ double next_time_step(double stable, const RunSettings& run, double t, long step
                         "fluid stable time step is " + std::to_string(stable) + " s at step " + std::to_string(step));
   double dt = std::min(stable, run.dt_max), left = run.t_end - t;
   if (dt >= left * (1.0 - 1e-9)) dt = left;  // the rounding of t must not split the last step
-  else if (dt > 0.5 * left) dt = 0.5 * left;
+  else if (dt > 0.5 * left)
+    dt = 0.5 * left;
   // A step below the rounding of t would repeat the same time for ever.
   if (!(t + dt > t))
     throw CouplingError(proto::ErrorCode::SolverFailure, "time step " + std::to_string(dt) + " s at step " +
-                                                             std::to_string(step) + " does not advance t = " +
-                                                             std::to_string(t) + " s");
+                                                             std::to_string(step) +
+                                                             " does not advance t = " + std::to_string(t) + " s");
   return dt;
 }
 

@@ -6,15 +6,15 @@
 // history, the extrapolation's last loads, the added-mass correction).
 #pragma once
 
-#include "cosim/run_settings.hpp"
+#include "cosim/common/run_settings.hpp"
 
 namespace cosim {
 
 struct TimeWindow {
-  long step = 0;      // index of the window; the state at its start is state `step`
-  double t = 0.0;     // [s] its start
-  double dt = 0.0;    // [s] its length (0 until the fluid has chosen it)
-  bool open = false;  // between the first LOADS of the window and its close
+  long step = 0;        // index of the window; the state at its start is state `step`
+  double t = 0.0;       // [s] its start
+  double dt = 0.0;      // [s] its length (0 until the fluid has chosen it)
+  bool open = false;    // between the first LOADS of the window and its close
   long iteration = -1;  // of the last exchange in this window, from 0
 
   // The window has converged: the next starts at its end (t + dt in binary64,

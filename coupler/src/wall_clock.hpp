@@ -12,9 +12,7 @@ class WallClock {
   explicit WallClock(double& total) : total_(total) {}
   void start() { started_ = Clock::now(); }
   void stop() { total_ += seconds_since(started_); }
-  static double seconds_since(Clock::time_point t0) {
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-  }
+  static double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
  private:
   double& total_;  // [s]

@@ -1,5 +1,5 @@
 // Acceleration methods on fixed-point problems with known answers.
-#include "cosim/acceleration.hpp"
+#include "cosim/coupler/acceleration.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,9 +17,7 @@ struct Linear {
   Eigen::MatrixXd A;
   Eigen::VectorXd b;
   Eigen::VectorXd operator()(const Eigen::VectorXd& x) const { return A * x + b; }
-  Eigen::VectorXd fixed_point() const {
-    return (Eigen::MatrixXd::Identity(A.rows(), A.cols()) - A).lu().solve(b);
-  }
+  Eigen::VectorXd fixed_point() const { return (Eigen::MatrixXd::Identity(A.rows(), A.cols()) - A).lu().solve(b); }
 };
 
 int iterations_to_converge(const std::string& type, const Linear& h, double omega, int max = 200) {

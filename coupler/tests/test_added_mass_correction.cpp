@@ -85,7 +85,7 @@ TEST(AddedMassCorrection, CorrectedLoadsAreDpPlusMuA) {
   settings.mass_per_area = 1.8;
   AddedMassCorrection correction(settings, 4);
   EXPECT_EQ(correction.corrected({1.0, 2.0, 3.0, 4.0}).dp, (std::vector<double>{1.0, 2.0, 3.0, 4.0}));  // a = 0
-  correction.window_closed(flat(4, 0.0), flat(4, -0.5), 0.1);                                          // a = -5
+  correction.window_closed(flat(4, 0.0), flat(4, -0.5), 0.1);                                           // a = -5
   for (double dp : correction.corrected({10.0, 10.0, 10.0, 10.0}).dp) EXPECT_NEAR(dp, 10.0 - 9.0, 1e-12);
   AddedMassCorrection off(AddedMassSettings{}, 4);
   off.window_closed(flat(4, 0.0), flat(4, -0.5), 0.1);

@@ -3,7 +3,7 @@
 // |r| <= relative_tolerance |x~| (r = x~ - x), after min_iterations.
 #include "convergence_measure.hpp"
 
-#include "cosim/participant.hpp"
+#include "cosim/coupler/participant.hpp"
 
 #include <gtest/gtest.h>
 

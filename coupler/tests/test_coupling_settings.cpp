@@ -2,8 +2,8 @@
 // the implicit section is checked with either scheme, so that a case switches
 // scheme with one --set; an added-mass stabilisation is an error where it
 // would do nothing; errors name the key.
-#include "cosim/config.hpp"
-#include "cosim/coupling_settings.hpp"
+#include "cosim/common/config.hpp"
+#include "cosim/coupler/coupling_settings.hpp"
 
 #include "test_support.hpp"
 
@@ -22,9 +22,7 @@ CouplingSettings parse(const std::string& body) {
   return CouplingSettings::parse(root.section("coupling"), air);
 }
 
-std::string error_path(const std::string& body) {
-  return test_support::config_error_path(parse, body);
-}
+std::string error_path(const std::string& body) { return test_support::config_error_path(parse, body); }
 
 }  // namespace
 
@@ -47,8 +45,8 @@ TEST(CouplingSettings, AddedMassWithTheImplicitSchemeIsAnError) {
 // atmosphere's rho at 3000 m (0.90925 kg/m^3, Table I); its own density_kg_per_m3
 // is a deprecated alias that must agree with the "air" section.
 TEST(CouplingSettings, AddedMassDiskTakesTheCaseAir) {
-  const Config root = Config::from_json(nlohmann::json::parse(
-      R"({"air": {"altitude_m": 3000}, "coupling": {"added_mass": {"disk_radius_m": 1.5}}})"));
+  const Config root = Config::from_json(
+      nlohmann::json::parse(R"({"air": {"altitude_m": 3000}, "coupling": {"added_mass": {"disk_radius_m": 1.5}}})"));
   ParticipantAir air(CaseAir::parse(root));
   const CouplingSettings s = CouplingSettings::parse(root.section("coupling"), air);
   EXPECT_NEAR(s.added_mass.mass_per_area, 8 * 0.90925 * 1.5 / (3 * M_PI), 8 * 0.5e-5 * 1.5 / (3 * M_PI));

@@ -10,9 +10,7 @@ using namespace cosim;
 namespace {
 
 // Loads linear in time, different at each node: dp_i(t) = a_i + b_i t.
-std::vector<double> linear_loads(double t) {
-  return {1.0 + 2.0 * t, -3.0 + 0.5 * t, 10.0 - 40.0 * t};
-}
+std::vector<double> linear_loads(double t) { return {1.0 + 2.0 * t, -3.0 + 0.5 * t, 10.0 - 40.0 * t}; }
 
 }  // namespace
 
@@ -24,8 +22,7 @@ TEST(Extrapolation, LinearOrderIsExactForLinearLoads) {
     const double dt = dts[k];
     std::vector<double> x = e.first_iterate(linear_loads(t), dt), exact = linear_loads(t + dt);
     for (std::size_t i = 0; i < x.size(); ++i) {
-      if (k == 0)
-        EXPECT_EQ(x[i], linear_loads(t)[i]);  // no history yet
+      if (k == 0) EXPECT_EQ(x[i], linear_loads(t)[i]);  // no history yet
       else
         EXPECT_NEAR(x[i], exact[i], 1e-13 * (1 + std::abs(exact[i])));
     }

@@ -1,7 +1,7 @@
 // Interface data through the wire and back: STATE and LOADS keep every value
 // bit for bit and carry the fields PROTOCOL.md §3.1 requires.
-#include "cosim/codec.hpp"
-#include "cosim/interface_messages.hpp"
+#include "cosim/coupler/interface_messages.hpp"
+#include "cosim/proto/codec.hpp"
 
 #include <gtest/gtest.h>
 

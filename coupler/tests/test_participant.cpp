@@ -1,7 +1,7 @@
 // Participant over a real ipc socket, both sides in one process (two threads):
 // handshake, refusals, timeouts, peer loss, step checks.
-#include "cosim/coupling_scheme.hpp"
-#include "cosim/participant.hpp"
+#include "cosim/coupler/coupling_scheme.hpp"
+#include "cosim/coupler/participant.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // The final status message: what a participant sends is what the launcher
 // reads, and a progress report is not taken for a status.
-#include "cosim/run_status.hpp"
+#include "cosim/coupler/run_status.hpp"
 
 #include <gtest/gtest.h>
 
@@ -26,8 +26,9 @@ TEST(RunStatus, CleanEndRoundTrip) {
   EXPECT_EQ(back->summary.iterations, 244);
   EXPECT_DOUBLE_EQ(back->wall_other(), 0.25);  // 5 - 1.5 - 3.25
   EXPECT_DOUBLE_EQ(back->values.at("peak_payload_force_n"), 81.3718);
-  EXPECT_EQ(back->summary_line(), "75 steps to t = 0.15 s; wall time in solver 1.5 s, in coupling 3.25 s; "
-                                  "244 coupling iterations (3.25333 per step); other 0.25 s of 5 s");
+  EXPECT_EQ(back->summary_line(),
+            "75 steps to t = 0.15 s; wall time in solver 1.5 s, in coupling 3.25 s; "
+            "244 coupling iterations (3.25333 per step); other 0.25 s of 5 s");
 }
 
 TEST(RunStatus, FailureCarriesTheCodeAndWhetherThePeerCausedIt) {

@@ -2,9 +2,9 @@
 // participants, and run settings.
 #pragma once
 
-#include "cosim/config.hpp"
-#include "cosim/participant.hpp"
-#include "cosim/run_settings.hpp"
+#include "cosim/common/config.hpp"
+#include "cosim/common/run_settings.hpp"
+#include "cosim/coupler/participant.hpp"
 
 #include <string>
 

@@ -2,7 +2,7 @@
 // of a zip, ranges with both ends, and sweep-file errors that name their path.
 #include "sweep.hpp"
 
-#include "cosim/threads.hpp"
+#include "cosim/common/threads.hpp"
 
 #include "test_support.hpp"
 
@@ -24,7 +24,8 @@ std::string write_sweep(const std::string& sweep_text) {
   const std::string dir = std::filesystem::temp_directory_path().string() + "/cosim-sweep-test-" +
                           std::to_string(::getpid()) + "-" + std::to_string(n++);
   std::filesystem::create_directories(dir);
-  std::ofstream(dir + "/base.json") << R"({"run": {"t_end_s": 1.0}, "structure": {"payload_mass_kg": 20, "k": [1, 2]}})";
+  std::ofstream(dir + "/base.json")
+      << R"({"run": {"t_end_s": 1.0}, "structure": {"payload_mass_kg": 20, "k": [1, 2]}})";
   std::ofstream(dir + "/sweep.json") << sweep_text;
   return dir + "/sweep.json";
 }
@@ -34,9 +35,7 @@ SweepPlan plan_of(const std::string& sweep_text) {
   return read_sweep(Config::load(file), file);
 }
 
-std::string error_path(const std::string& sweep_text) {
-  return test_support::config_error_path(plan_of, sweep_text);
-}
+std::string error_path(const std::string& sweep_text) { return test_support::config_error_path(plan_of, sweep_text); }
 
 }  // namespace
 
@@ -111,5 +110,6 @@ TEST(Sweep, PointsShareTheCoresThroughOmpNumThreads) {
   ::setenv("OMP_NUM_THREADS", "3", 1);
   EXPECT_TRUE(cosim::launcher::sweep_point_environment(2).empty());
   if (had) ::setenv("OMP_NUM_THREADS", saved.c_str(), 1);
-  else ::unsetenv("OMP_NUM_THREADS");
+  else
+    ::unsetenv("OMP_NUM_THREADS");
 }

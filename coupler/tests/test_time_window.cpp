@@ -1,7 +1,7 @@
 // The fluid's choice of the window length (PROTOCOL.md §6) and the end test.
 #include "time_window.hpp"
 
-#include "cosim/participant.hpp"
+#include "cosim/coupler/participant.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>

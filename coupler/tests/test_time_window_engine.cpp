@@ -5,15 +5,15 @@
 // Explicit: dp = -k y_n, the staggered recurrence, bit for bit.
 // Implicit: dp converges to -k y_{n+1}, so y_{n+1} = (y_n + v_n dt) / (1 + c dt^2),
 // c = A k / m (the monolithic backward step), to the coupling tolerance.
-#include "cosim/coupling_scheme.hpp"
+#include "cosim/coupler/coupling_scheme.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <future>
 #include <limits>

@@ -19,7 +19,7 @@ add_library(cosim_flow
 target_include_directories(cosim_flow PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                              ${PROJECT_SOURCE_DIR}/fluid/grid/include)
 target_link_libraries(cosim_flow PUBLIC cosim_common Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
-# The kernels' threads are fluid.threads (cosim/threads.hpp); Eigen's own stay off.
+# The kernels' threads are fluid.threads (cosim/common/threads.hpp); Eigen's own stay off.
 target_compile_definitions(cosim_flow PRIVATE EIGEN_DONT_PARALLELIZE)
 
 if(COSIM_BUILD_TESTS)

@@ -6,11 +6,11 @@
 // style quality report per frame and writes grid.h5 (/grid/x, /grid/y:
 // frames x (ni+1) x (nj+1) vertices [m]). Exits 1 if any frame has a folded
 // cell, 2 on a usage or input error.
-#include "cosim/config.hpp"
+#include "cosim/common/config.hpp"
+#include "cosim/common/shape_sequence.hpp"
 #include "cosim/grid/c_grid.hpp"
 #include "cosim/grid/grid_file.hpp"
 #include "cosim/grid/quality.hpp"
-#include "cosim/shape_sequence.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -37,8 +37,9 @@ int main(int argc, char** argv) {
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     if ((arg == "--case" || arg == "--out" || arg == "--set") && a + 1 < argc) {
-      (arg == "--case" ? case_file : arg == "--out" ? out_file : (overrides.emplace_back(), overrides.back())) =
-          argv[++a];
+      (arg == "--case"  ? case_file
+       : arg == "--out" ? out_file
+                        : (overrides.emplace_back(), overrides.back())) = argv[++a];
     } else if (arg == "-h" || arg == "--help") {
       usage();
       return 0;
@@ -68,8 +69,8 @@ int main(int argc, char** argv) {
     const ShapeSequence shapes = read_shape_sequence(shapes_file);
     CGrid grid(settings);
     GridFile out(out_file, grid.layout(), settings.cells_out);
-    std::printf("cgrid: %s, %zu frames of %zu nodes; grid %d x %d cells, %s\n", shapes_file.c_str(),
-                shapes.frames(), shapes.nodes(), settings.cells_around, settings.cells_out,
+    std::printf("cgrid: %s, %zu frames of %zu nodes; grid %d x %d cells, %s\n", shapes_file.c_str(), shapes.frames(),
+                shapes.nodes(), settings.cells_around, settings.cells_out,
                 settings.body == BodyKind::Solid ? "solid body" : "thin shell");
     int folded_frames = 0;
     for (std::size_t f = 0; f < shapes.frames(); ++f) {
@@ -87,8 +88,8 @@ int main(int argc, char** argv) {
                   r.converged ? "" : "  NOT CONVERGED");
       if (q.folded()) {
         ++folded_frames;
-        std::printf("           FOLDED: %d cells, first at cell (i=%d, j=%d)\n", q.folded_cells,
-                    q.first_folded_cell.i, q.first_folded_cell.j);
+        std::printf("           FOLDED: %d cells, first at cell (i=%d, j=%d)\n", q.folded_cells, q.first_folded_cell.i,
+                    q.first_folded_cell.j);
       }
     }
     std::printf("cgrid: wrote %s; %d of %zu frames with folded cells\n", out_file.c_str(), folded_frames,

@@ -20,9 +20,9 @@
 //   dt_s [run.dt_max_s]: the time step this stub proposes.
 // dp is lower (inside) minus upper surface pressure [Pa], at the structure nodes
 // of the state at the start of each step.
-#include "cosim/mapping.hpp"
-#include "cosim/participant_main.hpp"
-#include "cosim/restart.hpp"
+#include "cosim/common/mapping.hpp"
+#include "cosim/coupler/participant_main.hpp"
+#include "cosim/coupler/restart.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -67,8 +67,8 @@ class PrescribedPressure : public FluidAdapter {
       reference_ = c.real_or("reference_position_m", 0.0);
     } else if (law == "added_mass") {
       law_ = Law::AddedMass;
-      mass_per_area_ = c.real("added_mass_kg", Bounds::non_negative()) /
-                       c.real("reference_area_m2", Bounds::positive());
+      mass_per_area_ =
+          c.real("added_mass_kg", Bounds::non_negative()) / c.real("reference_area_m2", Bounds::positive());
       stiffness_ = c.real_or("stiffness_pa_per_m", 0.0);
       reference_ = c.real_or("reference_position_m", 0.0);
     } else if (law == "quadratic_drag") {
@@ -83,11 +83,11 @@ class PrescribedPressure : public FluidAdapter {
       require_increasing(c, "arc_fractions", fractions_);
       table_ = c.real_table("dp_pa_table");
       if (table_.size() != times_.size())
-        throw c.error("dp_pa_table", "has " + std::to_string(table_.size()) + " rows, times_s has " +
-                                         std::to_string(times_.size()));
+        throw c.error("dp_pa_table",
+                      "has " + std::to_string(table_.size()) + " rows, times_s has " + std::to_string(times_.size()));
       if (table_.front().size() != fractions_.size())
-        throw c.error("dp_pa_table.0", "has " + std::to_string(table_.front().size()) +
-                                           " values, arc_fractions has " + std::to_string(fractions_.size()));
+        throw c.error("dp_pa_table.0", "has " + std::to_string(table_.front().size()) + " values, arc_fractions has " +
+                                           std::to_string(fractions_.size()));
     }
     dt_ = c.real_or("dt_s", std::numeric_limits<double>::infinity(), Bounds::positive());
   }
@@ -156,8 +156,8 @@ class PrescribedPressure : public FluidAdapter {
 }  // namespace cosim::stubs
 
 int main(int argc, char** argv) {
-  return cosim::fluid_main(argc, argv, "prescribed-pressure", [](const cosim::Config& c, const cosim::RunSettings& r,
-                                                                      cosim::ParticipantAir& air) {
-    return std::make_unique<cosim::stubs::PrescribedPressure>(c, r, air);
-  });
+  return cosim::fluid_main(argc, argv, "prescribed-pressure",
+                           [](const cosim::Config& c, const cosim::RunSettings& r, cosim::ParticipantAir& air) {
+                             return std::make_unique<cosim::stubs::PrescribedPressure>(c, r, air);
+                           });
 }

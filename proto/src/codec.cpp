@@ -1,4 +1,4 @@
-#include "cosim/codec.hpp"
+#include "cosim/proto/codec.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -76,8 +76,8 @@ bool has_time_fields(MessageType t) {
 Message decode_or_throw(const std::vector<zmq::message_t>& frames) {
   if (frames.empty()) throw Fail{ErrorCode::BadMessage, "no frames"};
   if (frames[0].size() > static_cast<std::size_t>(kMaxHeaderBytes))
-    throw Fail{ErrorCode::BadMessage, "header of " + std::to_string(frames[0].size()) + " bytes, more than the limit of " +
-                                          std::to_string(kMaxHeaderBytes)};
+    throw Fail{ErrorCode::BadMessage, "header of " + std::to_string(frames[0].size()) +
+                                          " bytes, more than the limit of " + std::to_string(kMaxHeaderBytes)};
   json h;
   try {
     h = json::parse(static_cast<const char*>(frames[0].data()),
@@ -148,8 +148,8 @@ Message decode_or_throw(const std::vector<zmq::message_t>& frames) {
   for (std::size_t k = 0; k < names.size(); ++k) {
     const zmq::message_t& f = frames[k + 1];
     if (f.size() != static_cast<std::size_t>(m.count) * sizeof(double))
-      throw Fail{ErrorCode::BadMessage, "array '" + names[k] + "' has " + std::to_string(f.size()) +
-                                            " bytes, count " + std::to_string(m.count) + " needs " +
+      throw Fail{ErrorCode::BadMessage, "array '" + names[k] + "' has " + std::to_string(f.size()) + " bytes, count " +
+                                            std::to_string(m.count) + " needs " +
                                             std::to_string(m.count * sizeof(double))};
     std::vector<double> values(static_cast<std::size_t>(m.count));
     if (!values.empty()) std::memcpy(values.data(), f.data(), f.size());

@@ -1,4 +1,4 @@
-#include "cosim/messages.hpp"
+#include "cosim/proto/messages.hpp"
 
 #include <stdexcept>
 
@@ -6,26 +6,40 @@ namespace cosim::proto {
 
 const char* to_string(MessageType t) {
   switch (t) {
-    case MessageType::Hello: return "HELLO";
-    case MessageType::Accept: return "ACCEPT";
-    case MessageType::Reject: return "REJECT";
-    case MessageType::Loads: return "LOADS";
-    case MessageType::State: return "STATE";
-    case MessageType::Bye: return "BYE";
-    case MessageType::Error: return "ERROR";
+    case MessageType::Hello:
+      return "HELLO";
+    case MessageType::Accept:
+      return "ACCEPT";
+    case MessageType::Reject:
+      return "REJECT";
+    case MessageType::Loads:
+      return "LOADS";
+    case MessageType::State:
+      return "STATE";
+    case MessageType::Bye:
+      return "BYE";
+    case MessageType::Error:
+      return "ERROR";
   }
   return "?";
 }
 
 namespace {
 const std::pair<ErrorCode, const char*> kCodes[] = {
-    {ErrorCode::BadMessage, "BAD_MESSAGE"},       {ErrorCode::NonFinite, "NON_FINITE"},
-    {ErrorCode::VersionMismatch, "VERSION_MISMATCH"}, {ErrorCode::BadToken, "BAD_TOKEN"},
-    {ErrorCode::RoleMismatch, "ROLE_MISMATCH"},   {ErrorCode::SizeMismatch, "SIZE_MISMATCH"},
-    {ErrorCode::UnexpectedType, "UNEXPECTED_TYPE"}, {ErrorCode::StepMismatch, "STEP_MISMATCH"},
-    {ErrorCode::TimeMismatch, "TIME_MISMATCH"},   {ErrorCode::Timeout, "TIMEOUT"},
-    {ErrorCode::PeerLost, "PEER_LOST"},           {ErrorCode::Interrupted, "INTERRUPTED"},
-    {ErrorCode::SolverFailure, "SOLVER_FAILURE"}, {ErrorCode::SchemeMismatch, "SCHEME_MISMATCH"},
+    {ErrorCode::BadMessage, "BAD_MESSAGE"},
+    {ErrorCode::NonFinite, "NON_FINITE"},
+    {ErrorCode::VersionMismatch, "VERSION_MISMATCH"},
+    {ErrorCode::BadToken, "BAD_TOKEN"},
+    {ErrorCode::RoleMismatch, "ROLE_MISMATCH"},
+    {ErrorCode::SizeMismatch, "SIZE_MISMATCH"},
+    {ErrorCode::UnexpectedType, "UNEXPECTED_TYPE"},
+    {ErrorCode::StepMismatch, "STEP_MISMATCH"},
+    {ErrorCode::TimeMismatch, "TIME_MISMATCH"},
+    {ErrorCode::Timeout, "TIMEOUT"},
+    {ErrorCode::PeerLost, "PEER_LOST"},
+    {ErrorCode::Interrupted, "INTERRUPTED"},
+    {ErrorCode::SolverFailure, "SOLVER_FAILURE"},
+    {ErrorCode::SchemeMismatch, "SCHEME_MISMATCH"},
     {ErrorCode::RestartMismatch, "RESTART_MISMATCH"},
 };
 }  // namespace

@@ -1,5 +1,5 @@
 // The codec: round trips, and every malformed input is a typed error.
-#include "cosim/codec.hpp"
+#include "cosim/proto/codec.hpp"
 
 #include <gtest/gtest.h>
 
@@ -115,12 +115,14 @@ TEST(Codec, RejectsNonFiniteValues) {
 
 TEST(Codec, RejectsWrongVersionUnknownTypeAndBadJson) {
   std::vector<double> dp{1.0};
-  EXPECT_EQ(code_of(frames_with_header(R"({"type":"LOADS","version":3,"step":0,"t":0,"dt":1,"count":1,"arrays":["dp"]})", {dp})),
+  EXPECT_EQ(code_of(frames_with_header(
+                R"({"type":"LOADS","version":3,"step":0,"t":0,"dt":1,"count":1,"arrays":["dp"]})", {dp})),
             ErrorCode::VersionMismatch);
   EXPECT_EQ(code_of(frames_with_header(R"({"type":"FORCES","version":1})", {})), ErrorCode::BadMessage);
   EXPECT_EQ(code_of(frames_with_header(R"({"type":"LOADS", version})", {})), ErrorCode::BadMessage);
   EXPECT_EQ(code_of(frames_with_header(R"([1,2])", {})), ErrorCode::BadMessage);
-  EXPECT_EQ(code_of(frames_with_header(R"({"type":"LOADS","version":1,"step":-1,"t":0,"dt":1,"count":1,"arrays":["dp"]})", {dp})),
+  EXPECT_EQ(code_of(frames_with_header(
+                R"({"type":"LOADS","version":1,"step":-1,"t":0,"dt":1,"count":1,"arrays":["dp"]})", {dp})),
             ErrorCode::BadMessage);
 }
 
@@ -138,8 +140,10 @@ TEST(Codec, Version2CarriesIterationDecisionAndScheme) {
   ASSERT_TRUE(d.ok());
   EXPECT_FALSE(d.message->iteration.has_value());
   std::vector<double> a{1.0};
-  EXPECT_EQ(code_of(frames_with_header(R"({"type":"LOADS","version":2,"step":0,"t":0,"dt":1,"count":1,"arrays":["dp"],"decision":"MAYBE"})", {a})),
-            ErrorCode::BadMessage);
+  EXPECT_EQ(
+      code_of(frames_with_header(
+          R"({"type":"LOADS","version":2,"step":0,"t":0,"dt":1,"count":1,"arrays":["dp"],"decision":"MAYBE"})", {a})),
+      ErrorCode::BadMessage);
   Message h;
   h.type = MessageType::Hello;
   h.version = 2;
@@ -152,12 +156,15 @@ TEST(Codec, Version2CarriesIterationDecisionAndScheme) {
 
 TEST(Codec, RejectsMissingRequiredArraysAndScalars) {
   std::vector<double> a{1.0};
-  EXPECT_EQ(code_of(frames_with_header(R"({"type":"LOADS","version":1,"step":0,"t":0,"dt":1,"count":1,"arrays":["p"]})", {a})),
+  EXPECT_EQ(code_of(frames_with_header(R"({"type":"LOADS","version":1,"step":0,"t":0,"dt":1,"count":1,"arrays":["p"]})",
+                                       {a})),
             ErrorCode::BadMessage);
+  EXPECT_EQ(
+      code_of(frames_with_header(
+          R"({"type":"STATE","version":1,"step":0,"t":0,"dt":1,"count":1,"arrays":["x","y","u","v"],"scalars":{"payload_position":0}})",
+          {a, a, a, a})),
+      ErrorCode::BadMessage);
   EXPECT_EQ(code_of(frames_with_header(
-                R"({"type":"STATE","version":1,"step":0,"t":0,"dt":1,"count":1,"arrays":["x","y","u","v"],"scalars":{"payload_position":0}})",
-                {a, a, a, a})),
-            ErrorCode::BadMessage);
-  EXPECT_EQ(code_of(frames_with_header(R"({"type":"LOADS","version":1,"step":0,"t":0,"dt":1,"count":1,"arrays":["dp","dp"]})", {a, a})),
+                R"({"type":"LOADS","version":1,"step":0,"t":0,"dt":1,"count":1,"arrays":["dp","dp"]})", {a, a})),
             ErrorCode::BadMessage);
 }

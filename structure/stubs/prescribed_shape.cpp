@@ -3,7 +3,7 @@
 // positions it reports.
 //
 //   Run by cosim:  "structure": {"executable": "prescribed-shape", "law": ..., ...}
-//   law "table":          file: shapes file (common/include/cosim/shape_sequence.hpp),
+//   law "table":          file: shapes file (common/include/cosim/common/shape_sequence.hpp),
 //                         interpolated in time by cubic Hermite with Catmull-Rom
 //                         slopes; held at the first/last frame outside its range.
 //   law "inflating_cap":  a spherical cap of fixed arc length length_m [m] with
@@ -13,9 +13,9 @@
 //   Both: descent_velocity_m_per_s [0] translates everything along the axis
 //   (negative = down); payload_offset_m [0] is the payload's axial position
 //   relative to the apex (used when the table has no payload_position).
-#include "cosim/geometry.hpp"
-#include "cosim/participant_main.hpp"
-#include "cosim/shape_sequence.hpp"
+#include "cosim/common/geometry.hpp"
+#include "cosim/common/shape_sequence.hpp"
+#include "cosim/coupler/participant_main.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -72,8 +72,8 @@ class PrescribedShape : public StructureAdapter {
   InterfaceState from_cap(double t) const {
     double tau = std::clamp((t - ramp0_) / (ramp1_ - ramp0_), 0.0, 1.0);
     double angle = angle0_ + (angle1_ - angle0_) * 0.5 * (1 - std::cos(M_PI * tau));
-    double rate = (tau > 0 && tau < 1) ? (angle1_ - angle0_) * 0.5 * M_PI * std::sin(M_PI * tau) / (ramp1_ - ramp0_)
-                                       : 0.0;
+    double rate =
+        (tau > 0 && tau < 1) ? (angle1_ - angle0_) * 0.5 * M_PI * std::sin(M_PI * tau) / (ramp1_ - ramp0_) : 0.0;
     Meridian p = spherical_cap(length_, angle, nodes_), d = spherical_cap_rate(length_, angle, nodes_);
     InterfaceState s;
     s.x = p.r;
@@ -136,7 +136,8 @@ class PrescribedShape : public StructureAdapter {
 }  // namespace cosim::stubs
 
 int main(int argc, char** argv) {
-  return cosim::structure_main(argc, argv, "prescribed-shape", [](const cosim::Config& c, const cosim::RunSettings& r, cosim::ParticipantAir&) {
-    return std::make_unique<cosim::stubs::PrescribedShape>(c, r);
-  });
+  return cosim::structure_main(argc, argv, "prescribed-shape",
+                               [](const cosim::Config& c, const cosim::RunSettings& r, cosim::ParticipantAir&) {
+                                 return std::make_unique<cosim::stubs::PrescribedShape>(c, r);
+                               });
 }

@@ -15,7 +15,7 @@
 // M_a = integral of mu n_y^2 dA implicitly: (m + M_a) a_n = F(dp_n) - m g, since
 // a pressure -mu (a . n) on the surface pushes axially with -mu a n_y^2 dA.
 // Checkpoints (implicit coupling) save displacement, velocity and force.
-#include "cosim/participant_main.hpp"
+#include "cosim/coupler/participant_main.hpp"
 #include "stub_shape.hpp"
 
 #include <cmath>
@@ -111,7 +111,8 @@ class RigidCanopy : public StructureAdapter {
 }  // namespace cosim::stubs
 
 int main(int argc, char** argv) {
-  return cosim::structure_main(argc, argv, "rigid-canopy", [](const cosim::Config& c, const cosim::RunSettings&, cosim::ParticipantAir&) {
-    return std::make_unique<cosim::stubs::RigidCanopy>(c);
-  });
+  return cosim::structure_main(argc, argv, "rigid-canopy",
+                               [](const cosim::Config& c, const cosim::RunSettings&, cosim::ParticipantAir&) {
+                                 return std::make_unique<cosim::stubs::RigidCanopy>(c);
+                               });
 }

@@ -4,8 +4,8 @@
 //   {"type": "points", "x_m": [...], "y_m": [...]}
 #pragma once
 
-#include "cosim/config.hpp"
-#include "cosim/geometry.hpp"
+#include "cosim/common/config.hpp"
+#include "cosim/common/geometry.hpp"
 
 namespace cosim::stubs {
 

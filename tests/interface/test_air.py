@@ -1,5 +1,5 @@
 """The case's "air" section through the launcher and both participants
-(common/include/cosim/air_settings.hpp, docs/case-file.md "air").
+(common/include/cosim/common/air_settings.hpp, docs/case-file.md "air").
 
 * Two sides that would see different air (their deprecated keys disagree, no
   "air" section) are refused by `cosim validate` and `cosim run` (exit 2),

@@ -1,7 +1,7 @@
-// The acceleration methods behind make_acceleration() (see cosim/acceleration.hpp).
+// The acceleration methods behind make_acceleration() (see cosim/coupler/acceleration.hpp).
 #pragma once
 
-#include "cosim/acceleration.hpp"
+#include "cosim/coupler/acceleration.hpp"
 
 #include <deque>
 
@@ -52,7 +52,7 @@ class IqnIls : public Acceleration {
   double epsilon_;
   bool have_previous_ = false;
   Eigen::VectorXd previous_residual_, previous_output_;
-  double first_residual_norm_ = 0.0;  // of this step's first iteration
+  double first_residual_norm_ = 0.0;            // of this step's first iteration
   Eigen::VectorXd best_input_, best_residual_;  // the smallest residual of this step
   long restarts_ = 0;
   std::deque<Column> current_;

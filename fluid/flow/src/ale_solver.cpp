@@ -14,7 +14,10 @@
 namespace cosim::flow {
 
 AleFlowSolver::AleFlowSolver(const StructuredGrid& grid, Geometry geometry, const FlowProperties& props)
-    : geometry_(geometry), props_(props), grid_(grid), mesh_(build_mesh(grid, geometry)),
+    : geometry_(geometry),
+      props_(props),
+      grid_(grid),
+      mesh_(build_mesh(grid, geometry)),
       pressure_solver_(props.pressure) {
   if (props.time_scheme == TimeScheme::Bdf2 && props.predictor != Predictor::Implicit)
     throw std::invalid_argument("AleFlowSolver: the BDF2 time scheme needs the implicit predictor");
@@ -28,7 +31,7 @@ void AleFlowSolver::initialise(const std::vector<double>& u, const std::vector<d
   if (static_cast<int>(u.size()) != mesh_.cells() || static_cast<int>(v.size()) != mesh_.cells())
     throw std::invalid_argument("AleFlowSolver::initialise: field size differs from the cell count");
   u_ = u, v_ = v, t_ = t0;
-  previous_ = PreviousTimeLevel{};  // BDF2 starts with one Euler step
+  previous_ = PreviousTimeLevel{};                  // BDF2 starts with one Euler step
   if (baffle_.active()) baffle_.reset(mesh_, bc_);  // the initial projection treats the fabric as solid
   std::fill(p_.begin(), p_.end(), 0.0);
   std::fill(gpx_.begin(), gpx_.end(), 0.0), std::fill(gpy_.begin(), gpy_.end(), 0.0);
@@ -78,8 +81,8 @@ void AleFlowSolver::move_grid(const StructuredGrid& next) {
 
 AleFlowSolver::Checkpoint AleFlowSolver::checkpoint() {
   operator_current_ = false;
-  return Checkpoint{grid_, next_, moved_, mesh_, bc_, u_, v_, p_, flux_, grid_flux_, q_, gpx_, gpy_, t_, step_,
-                    baffle_.state(), previous_};
+  return Checkpoint{grid_, next_, moved_, mesh_,           bc_,      u_, v_, p_, flux_, grid_flux_, q_, gpx_,
+                    gpy_,  t_,    step_,  baffle_.state(), previous_};
 }
 
 void AleFlowSolver::restore(const Checkpoint& c) {
@@ -189,8 +192,7 @@ StepReport AleFlowSolver::advance(double dt) {
   const FvMesh& m = mesh_;
   // Relative flux: the last projection's fluid flux (BDF2: extrapolated to t^{n+1}) minus the grid's.
   std::vector<double> rel(nf);
-  if (bdf2)
-    extrapolate(w, flux_, previous_.flux, rel);
+  if (bdf2) extrapolate(w, flux_, previous_.flux, rel);
   else
     rel = flux_;
   for (int f = 0; f < nf; ++f) rel[f] -= grid_flux_[f];
@@ -205,8 +207,7 @@ StepReport AleFlowSolver::advance(double dt) {
     fv[c] = m.volume[c] * (ay - gpy_[c] / rho);
   }
   StepReport report;
-  if (bdf2)
-    bdf2_predictor(dt, w, rel, fu, fv, report);
+  if (bdf2) bdf2_predictor(dt, w, rel, fu, fv, report);
   else if (props_.predictor == Predictor::Implicit)
     implicit_predictor(dt, rel, fu, fv, report);
   else
@@ -282,8 +283,7 @@ double AleFlowSolver::stable_dt(double cfl, double extra_speed) const {
   std::vector<double> rate(m.cells(), 0.0);
   const double nu = props_.kinematic_viscosity;
   for (int f = 0; f < m.faces(); ++f) {
-    double r = 0.5 * (std::abs(flux_[f] - grid_flux_[f]) + extra_speed * m.area[f]) +
-               nu * m.normal_coeff[f];
+    double r = 0.5 * (std::abs(flux_[f] - grid_flux_[f]) + extra_speed * m.area[f]) + nu * m.normal_coeff[f];
     if (m.minus[f] >= 0) rate[m.minus[f]] += r;
     if (m.plus[f] >= 0) rate[m.plus[f]] += r;
   }

@@ -13,8 +13,7 @@ void Boundaries::resize(const FvMesh& mesh) {
   }
 }
 
-void boundary_velocity(const FvMesh& mesh, const Boundaries& bc, int f, double up, double vp, double& ub,
-                       double& vb) {
+void boundary_velocity(const FvMesh& mesh, const Boundaries& bc, int f, double up, double vp, double& ub, double& vb) {
   int k = 0;
   Side s = mesh.side(f, &k);
   const BoundarySide& b = bc[s];

@@ -15,9 +15,9 @@ void check_divergence(const FvMesh& m, const std::vector<double>& u, const std::
     bool finite = std::isfinite(u[c]) && std::isfinite(v[c]) && std::isfinite(p[c]);
     int i = c / m.nj, j = c % m.nj;
     std::ostringstream s;
-    s << "fluid diverged at step " << step << ", t = " << time << " s, cell (i=" << i << ", j=" << j << ") at (r="
-      << m.xc[c] << " m, y=" << m.yc[c] << " m): u=" << u[c] << " v=" << v[c] << " m/s, p=" << p[c] << " Pa"
-      << (finite ? " (speed above the limit of " + std::to_string(max_speed) + " m/s)" : " (not finite)");
+    s << "fluid diverged at step " << step << ", t = " << time << " s, cell (i=" << i << ", j=" << j
+      << ") at (r=" << m.xc[c] << " m, y=" << m.yc[c] << " m): u=" << u[c] << " v=" << v[c] << " m/s, p=" << p[c]
+      << " Pa" << (finite ? " (speed above the limit of " + std::to_string(max_speed) + " m/s)" : " (not finite)");
     throw DivergenceError(s.str(), step, time, i, j);
   }
 }

@@ -11,7 +11,8 @@ FieldWriter::FieldWriter(Recorder& r) : recorder_(r) {
   std::size_t slash = f.find_last_of('/');
   h5_name_ = slash == std::string::npos ? f : f.substr(slash + 1);
   std::size_t dot = f.find_last_of('.');
-  xdmf_path_ = (dot == std::string::npos || (slash != std::string::npos && dot < slash) ? f : f.substr(0, dot)) + ".xdmf";
+  xdmf_path_ =
+      (dot == std::string::npos || (slash != std::string::npos && dot < slash) ? f : f.substr(0, dot)) + ".xdmf";
 }
 
 static std::string group_name(int k) {

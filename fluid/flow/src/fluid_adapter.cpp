@@ -1,6 +1,9 @@
 // The fluid participant over the coupling scheme, see fluid_adapter.hpp.
 #include "cosim/flow/fluid_adapter.hpp"
 
+#include "cosim/common/log.hpp"
+#include "cosim/common/threads.hpp"
+#include "cosim/coupler/restart.hpp"
 #include "cosim/flow/divergence_guard.hpp"
 #include "cosim/flow/field_output.hpp"
 #include "cosim/flow/fluid_settings.hpp"
@@ -8,9 +11,6 @@
 #include "cosim/flow/surface_loads.hpp"
 #include "cosim/grid/c_grid.hpp"
 #include "cosim/grid/quality.hpp"
-#include "cosim/log.hpp"
-#include "cosim/restart.hpp"
-#include "cosim/threads.hpp"
 
 #include <algorithm>
 #include <array>
@@ -34,13 +34,12 @@ class AleFluidAdapter : public FluidAdapter {
     layout_ = grid::make_layout(s_.grid);
     grid::SolveReport gr;
     gr.converged = true;
-    if (s_.polar_grid)
-      make_polar(body);
+    if (s_.polar_grid) make_polar(body);
     else
       gr = grid_.generate(body, initial.payload_position);
     if (!gr.converged)
-      log::info("fluid: initial grid generation stopped after " + std::to_string(gr.iterations) +
-                " sweeps, residual " + std::to_string(gr.residual));
+      log::info("fluid: initial grid generation stopped after " + std::to_string(gr.iterations) + " sweeps, residual " +
+                std::to_string(gr.residual));
     check_grid(0);
     solver_ = std::make_unique<AleFlowSolver>(grid(), s_.geometry, s_.flow);
     Boundaries& bc = solver_->boundaries();
@@ -61,7 +60,8 @@ class AleFluidAdapter : public FluidAdapter {
     const std::size_t n = initial.size(), m = layout().surface_cells + 1;
     ids_.dp = r.series("/surface/dp", "Pa", n, "lower minus upper surface pressure at the structure nodes");
     ids_.upper = r.series("/surface/p_upper", "Pa", n, "upper (outer) surface pressure at the structure nodes");
-    ids_.lower = r.series("/surface/p_lower", "Pa", n, "lower (inner) surface pressure at the structure nodes (0 for a solid)");
+    ids_.lower =
+        r.series("/surface/p_lower", "Pa", n, "lower (inner) surface pressure at the structure nodes (0 for a solid)");
     ids_.cfd_upper = r.series("/surface/cfd_p_upper", "Pa", m, "upper surface pressure at the CFD surface nodes");
     ids_.cfd_lower = r.series("/surface/cfd_p_lower", "Pa", m, "lower surface pressure at the CFD surface nodes");
     ids_.drag = r.series("/forces/drag", "N", 0, "axial force of the fluid on the body (pressure + viscous), +y");
@@ -70,7 +70,8 @@ class AleFluidAdapter : public FluidAdapter {
     ids_.cd = r.series("/forces/drag_coefficient", "1", 0, "drag / (rho U_ref^2 A_ref / 2)");
     ids_.power = r.series("/forces/wall_power", "W", 2,
                           "rate of work of the air on the body's moving wall: pressure, viscous (whole body)");
-    ids_.energy = r.series("/fluid/kinetic_energy", "J", 0, "kinetic energy of the air in the grid, sum of rho V |u|^2 / 2");
+    ids_.energy =
+        r.series("/fluid/kinetic_energy", "J", 0, "kinetic energy of the air in the grid, sum of rho V |u|^2 / 2");
     ids_.iters = r.series("/fluid/pressure_iterations", "1", 0, "pressure solver iterations of the last step");
     ids_.resid = r.series("/fluid/pressure_residual", "1", 0, "pressure residual / flux norm after the solve");
     ids_.div = r.series("/fluid/max_divergence", "1/s", 0, "max |sum of face fluxes| / V after the projection");
@@ -110,8 +111,7 @@ class AleFluidAdapter : public FluidAdapter {
   void advance(const InterfaceState& next, double t, double dt) override {
     write_pending_snapshot();
     try {
-      if (s_.polar_grid)
-        make_polar(Meridian{next.x, next.y});
+      if (s_.polar_grid) make_polar(Meridian{next.x, next.y});
       else
         count_grid_update(grid_.update(Meridian{next.x, next.y}, next.payload_position));
       check_grid(step_ + 1);
@@ -137,9 +137,9 @@ class AleFluidAdapter : public FluidAdapter {
   bool can_checkpoint() const override { return true; }
   void save_checkpoint() override {
     write_pending_snapshot();
-    checkpoint_ = std::make_unique<Checkpoint>(Checkpoint{grid_, polar_, solver_->checkpoint(), state_, surface_,
-                                                          loads_, report_, t_, drag_, pdrag_, last_dt_, step_,
-                                                          next_snapshot_});
+    checkpoint_ =
+        std::make_unique<Checkpoint>(Checkpoint{grid_, polar_, solver_->checkpoint(), state_, surface_, loads_, report_,
+                                                t_, drag_, pdrag_, last_dt_, step_, next_snapshot_});
   }
   void restore_checkpoint() override {
     const Checkpoint& c = *checkpoint_;
@@ -158,15 +158,15 @@ class AleFluidAdapter : public FluidAdapter {
   void archive_state(StateArchive& a) override {
     if (a.saving()) write_pending_snapshot();
     auto s = a.scope("ale_fluid");
-    if (s_.polar_grid)
-      grid::archive_grid(a, "polar", polar_);
+    if (s_.polar_grid) grid::archive_grid(a, "polar", polar_);
     else
       grid_.archive(a);
     solver_->archive_state(a);
     archive_interface_state(a, "state", state_);
     a.field("surface_upper_pa", surface_.upper), a.field("surface_lower_pa", surface_.lower);
     a.field("loads_dp_pa", loads_.dp), a.field("loads_upper_pa", loads_.upper), a.field("loads_lower_pa", loads_.lower);
-    a.field("pressure_iterations", report_.pressure_iterations), a.field("pressure_residual", report_.pressure_residual);
+    a.field("pressure_iterations", report_.pressure_iterations),
+        a.field("pressure_residual", report_.pressure_residual);
     a.field("max_divergence", report_.max_divergence), a.field("momentum_sweeps", report_.momentum_sweeps);
     a.field("t_s", t_), a.field("drag_n", drag_), a.field("pressure_drag_n", pdrag_), a.field("last_dt_s", last_dt_);
     a.field("pressure_power_w", wall_power_[0]), a.field("viscous_power_w", wall_power_[1]);
@@ -250,8 +250,8 @@ class AleFluidAdapter : public FluidAdapter {
     grid::QualityReport q = grid::find_folded_cells(grid());
     if (!q.folded()) return;
     std::ostringstream m;
-    m << "fluid grid folded at step " << step << ", t = " << t_ << " s: " << q.folded_cells << " cells, first at (i="
-      << q.first_folded_cell.i << ", j=" << q.first_folded_cell.j << ")";
+    m << "fluid grid folded at step " << step << ", t = " << t_ << " s: " << q.folded_cells
+      << " cells, first at (i=" << q.first_folded_cell.i << ", j=" << q.first_folded_cell.j << ")";
     if (recorder_) recorder_->flush();
     throw std::runtime_error(m.str());
   }
@@ -278,8 +278,8 @@ class AleFluidAdapter : public FluidAdapter {
   }
 
   struct Ids {
-    Recorder::SeriesId dp, upper, lower, cfd_upper, cfd_lower, drag, pdrag, vdrag, cd, power, energy, iters, resid,
-        div, cfl_dt, sweeps;
+    Recorder::SeriesId dp, upper, lower, cfd_upper, cfd_lower, drag, pdrag, vdrag, cd, power, energy, iters, resid, div,
+        cfl_dt, sweeps;
     Recorder::SeriesId through, flow_rate;
   };
 

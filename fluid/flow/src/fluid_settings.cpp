@@ -14,8 +14,7 @@ PorousLaw parse_porosity(const Config& c) {
   const double flow = c.real("rated_flow_m_per_s", Bounds::non_negative());
   const double dp = c.real_or("rated_pressure_difference_pa", 124.54, Bounds::positive());
   double fraction = 0.0;
-  if (quadratic)
-    fraction = c.real("quadratic_fraction", {0.0, 1.0, false, true});
+  if (quadratic) fraction = c.real("quadratic_fraction", {0.0, 1.0, false, true});
   else if (c.has("quadratic_fraction"))
     throw c.error("quadratic_fraction", "applies to \"law\": \"quadratic\" only");
   return porous_law_from_rating(flow, dp, fraction);
@@ -26,9 +25,8 @@ FluidSettings parse_fluid_settings(const Config& c, ParticipantAir& air) {
   // The defaults are the structs' (fluid_settings.hpp, ale_solver.hpp, pressure_solver.hpp): one source.
   const FluidSettings defaults;
   FluidSettings s;
-  s.geometry = c.string_or("geometry", "axisymmetric", {"axisymmetric", "planar"}) == "planar"
-                   ? Geometry::Planar
-                   : Geometry::Axisymmetric;
+  s.geometry = c.string_or("geometry", "axisymmetric", {"axisymmetric", "planar"}) == "planar" ? Geometry::Planar
+                                                                                               : Geometry::Axisymmetric;
   s.flow.density = air.density(c, "density_kg_per_m3");
   // Without an "air" section and the fluid's own key, the fluid's long-standing
   // 1.5e-5 m^2/s (not the standard sea level's 1.4607e-5), so old cases run as before.
@@ -43,7 +41,8 @@ FluidSettings parse_fluid_settings(const Config& c, ParticipantAir& air) {
   // Read (and checked) with either predictor, so that a case can switch with one --set.
   Config im = c.optional_section("implicit");
   s.flow.implicit_tolerance = im.real_or("tolerance", defaults.flow.implicit_tolerance, {0.0, 1e-1, true, false});
-  s.flow.implicit_max_sweeps = static_cast<int>(im.integer_or("max_sweeps", defaults.flow.implicit_max_sweeps, 2, 100000));
+  s.flow.implicit_max_sweeps =
+      static_cast<int>(im.integer_or("max_sweeps", defaults.flow.implicit_max_sweeps, 2, 100000));
   s.flow.implicit_max_corrections =
       static_cast<int>(im.integer_or("max_corrections", defaults.flow.implicit_max_corrections, 1, 1000));
   // docs/fluid.md, "Time scheme": BDF2 is implicit in the momentum, so it runs with the implicit predictor.
@@ -53,7 +52,8 @@ FluidSettings parse_fluid_settings(const Config& c, ParticipantAir& air) {
     throw c.error("time_scheme", "\"bdf2\" needs \"predictor\": \"implicit\" (BDF2 is implicit in the momentum)");
   s.dt_max_s = c.real_or("dt_max_s", defaults.dt_max_s, Bounds::positive());
   if (c.has("reference_area_m2")) s.reference_area_m2 = c.real("reference_area_m2", Bounds::positive());
-  s.reference_speed_m_per_s = c.real_or("reference_speed_m_per_s", defaults.reference_speed_m_per_s, Bounds::positive());
+  s.reference_speed_m_per_s =
+      c.real_or("reference_speed_m_per_s", defaults.reference_speed_m_per_s, Bounds::positive());
   s.snapshot_times_s = c.has("snapshot_times_s") ? c.reals("snapshot_times_s", Bounds::non_negative())
                                                  : std::vector<double>{0.4, 0.8, 1.2, 1.6, 2.0, 2.4};
   for (std::size_t k = 1; k < s.snapshot_times_s.size(); ++k)
@@ -62,10 +62,12 @@ FluidSettings parse_fluid_settings(const Config& c, ParticipantAir& air) {
   if (c.has("snapshot_every_s")) s.snapshot_every_s = c.real("snapshot_every_s", Bounds::positive());
   s.conservative_pressure_mapping =
       c.string_or("pressure_mapping", "conservative", {"conservative", "interpolation"}) == "conservative";
-  s.pressure_mapping_degree = static_cast<int>(c.integer_or("pressure_mapping_degree", defaults.pressure_mapping_degree, 1, 7));
+  s.pressure_mapping_degree =
+      static_cast<int>(c.integer_or("pressure_mapping_degree", defaults.pressure_mapping_degree, 1, 7));
   if (s.conservative_pressure_mapping && c.has("pressure_mapping_degree"))
-    throw c.error("pressure_mapping_degree", "applies to \"pressure_mapping\": \"interpolation\" only (the "
-                                             "conservative mapping uses grid.interpolation_degree)");
+    throw c.error("pressure_mapping_degree",
+                  "applies to \"pressure_mapping\": \"interpolation\" only (the "
+                  "conservative mapping uses grid.interpolation_degree)");
   Config p = c.optional_section("pressure");
   std::string method = p.string_or("method", "multigrid", {"multigrid", "incomplete_cholesky"});
   s.flow.pressure.method =
@@ -95,8 +97,7 @@ std::vector<double> snapshot_schedule(const FluidSettings& s, double t_start, do
   }
   std::sort(times.begin(), times.end());
   const double close = 1e-9 * s.snapshot_every_s.value_or(0.0);
-  times.erase(std::unique(times.begin(), times.end(), [&](double a, double b) { return b - a <= close; }),
-              times.end());
+  times.erase(std::unique(times.begin(), times.end(), [&](double a, double b) { return b - a <= close; }), times.end());
   return times;
 }
 

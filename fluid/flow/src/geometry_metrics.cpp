@@ -33,11 +33,16 @@ Side FvMesh::side(int f, int* k) const {
 
 int FvMesh::boundary_face(Side s, int k) const {
   switch (s) {
-    case Side::West: return xi_face(0, k);
-    case Side::East: return xi_face(ni, k);
-    case Side::South: return eta_face(k, 0);
-    case Side::North: return eta_face(k, nj);
-    default: throw std::logic_error("boundary_face: interior side");
+    case Side::West:
+      return xi_face(0, k);
+    case Side::East:
+      return xi_face(ni, k);
+    case Side::South:
+      return eta_face(k, 0);
+    case Side::North:
+      return eta_face(k, nj);
+    default:
+      throw std::logic_error("boundary_face: interior side");
   }
 }
 

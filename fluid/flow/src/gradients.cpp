@@ -79,8 +79,7 @@ void limit(const FvMesh& m, const Fields<K>& F) {
         double psi = 1.0;
         for (int n = 0; n < 4; ++n) {
           const double delta = gx * dx[n] + gy * dy[n];
-          if (delta > 0)
-            psi = std::min(psi, (hi - phi[c]) / delta);
+          if (delta > 0) psi = std::min(psi, (hi - phi[c]) / delta);
           else if (delta < 0)
             psi = std::min(psi, (lo - phi[c]) / delta);
         }

@@ -18,12 +18,12 @@ std::vector<double> swept_face_volumes(const StructuredGrid& a, const Structured
   };
   for (int i = 0; i <= ni; ++i)
     for (int j = 0; j < nj; ++j)
-      swept[i * nj + j] = quad(a.X(i, j), a.Y(i, j), b.X(i, j), b.Y(i, j), b.X(i, j + 1), b.Y(i, j + 1),
-                               a.X(i, j + 1), a.Y(i, j + 1));
+      swept[i * nj + j] =
+          quad(a.X(i, j), a.Y(i, j), b.X(i, j), b.Y(i, j), b.X(i, j + 1), b.Y(i, j + 1), a.X(i, j + 1), a.Y(i, j + 1));
   for (int i = 0; i < ni; ++i)
     for (int j = 0; j <= nj; ++j)
-      swept[nxi + i * (nj + 1) + j] = quad(a.X(i, j), a.Y(i, j), a.X(i + 1, j), a.Y(i + 1, j), b.X(i + 1, j),
-                                           b.Y(i + 1, j), b.X(i, j), b.Y(i, j));
+      swept[nxi + i * (nj + 1) + j] =
+          quad(a.X(i, j), a.Y(i, j), a.X(i + 1, j), a.Y(i + 1, j), b.X(i + 1, j), b.Y(i + 1, j), b.X(i, j), b.Y(i, j));
   return swept;
 }
 

@@ -1,7 +1,7 @@
 // Backward-Euler momentum predictor with first-order implicit operator, see implicit_momentum.hpp.
 #include "cosim/flow/implicit_momentum.hpp"
 
-#include "cosim/threads.hpp"
+#include "cosim/common/threads.hpp"
 
 #include <omp.h>
 

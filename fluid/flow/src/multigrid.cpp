@@ -1,7 +1,7 @@
 // Geometric multigrid V-cycle and preconditioned CG, see multigrid.hpp.
 #include "multigrid.hpp"
 
-#include "cosim/threads.hpp"
+#include "cosim/common/threads.hpp"
 
 #include <omp.h>
 
@@ -64,7 +64,8 @@ void Multigrid::set_links(Level& L, const std::vector<PressureLink>& links) {
       const int c = side == 0 ? l.a : l.b, other = side == 0 ? l.b : l.a;
       auto it = std::find_if(by_cell[c].begin(), by_cell[c].end(), [&](const auto& p) { return p.first == other; });
       if (it == by_cell[c].end()) by_cell[c].emplace_back(other, l.coefficient);
-      else it->second += l.coefficient;
+      else
+        it->second += l.coefficient;
     }
   }
   for (int c = 0; c < n; ++c) {
@@ -110,7 +111,8 @@ void Multigrid::set_operator(const FvMesh& m, const std::vector<PressureLink>& l
     if (a < 0 || b < 0) continue;
     double c = m.normal_coeff[f];
     if (f < m.nxi()) L.axi[f] = c;
-    else L.aeta[f - m.nxi()] = c;
+    else
+      L.aeta[f - m.nxi()] = c;
     L.diag[a] += c, L.diag[b] += c;
   }
   L.diag[nc - 1] *= 2;  // the same level tie as the IC path
@@ -364,18 +366,19 @@ static void colour_lines(Multigrid::Level& L, int count, int colour, const std::
 #pragma omp for schedule(static)
   for (int n = 0; n < n_items; ++n) {
     if (items[n][1] < 0) single(items[n][0]);
-    else pair(items[n][0], items[n][1]);
+    else
+      pair(items[n][0], items[n][1]);
   }
 }
 
 void Multigrid::eta_lines(Level& L, int colour) {
-  colour_lines(L, L.ni, colour, L.eta_items[colour], [&](int i) { line_j(L, i); },
-               [&](int i, int k) { line_j_pair(L, i, k); });
+  colour_lines(
+      L, L.ni, colour, L.eta_items[colour], [&](int i) { line_j(L, i); }, [&](int i, int k) { line_j_pair(L, i, k); });
 }
 
 void Multigrid::xi_lines(Level& L, int colour) {
-  colour_lines(L, L.nj, colour, L.xi_items[colour], [&](int j) { line_i(L, j); },
-               [&](int j, int k) { line_i_pair(L, j, k); });
+  colour_lines(
+      L, L.nj, colour, L.xi_items[colour], [&](int j) { line_i(L, j); }, [&](int j, int k) { line_i_pair(L, j, k); });
 }
 
 // Zebra line Gauss-Seidel: eta lines (even, odd colour), then xi lines; the

@@ -37,17 +37,17 @@ class Multigrid {
  public:
   void set_operator(const FvMesh& mesh, const std::vector<PressureLink>& links = {},
                     bool links_in_preconditioner = true);
-  // Runs on compute_threads() threads (cosim/threads.hpp): the V-cycle and the
+  // Runs on compute_threads() threads (cosim/common/threads.hpp): the V-cycle and the
   // operator give the same bits on any number; the dot products sum in fixed
   // blocks on more than one, so the CG's iterates then differ in rounding only.
-  PressureSolveReport solve_cg(const std::vector<double>& b, std::vector<double>& x, double reference,
-                               double tolerance, int max_iterations);
+  PressureSolveReport solve_cg(const std::vector<double>& b, std::vector<double>& x, double reference, double tolerance,
+                               int max_iterations);
   // One V-cycle from x = 0: z ~ A^-1 r.
   void precondition(const std::vector<double>& r, std::vector<double>& z);
   void apply(const std::vector<double>& x, std::vector<double>& y) const { apply_operator(x, y); }
   int levels() const { return static_cast<int>(levels_.size()); }
 
- // The hierarchy's levels (public for the smoother's helpers in multigrid.cpp).
+  // The hierarchy's levels (public for the smoother's helpers in multigrid.cpp).
   struct Level {
     int ni = 0, nj = 0;
     std::vector<double> axi, aeta, diag;  // xi faces (ni+1)*nj, eta faces ni*(nj+1), cells

@@ -123,7 +123,7 @@ PressureSolveReport NonorthogonalPressure::solve(const FvMesh& m, const std::vec
     for (int i = 0; i < k; ++i)
       for (int c = 0; c < n; ++c) q[c] += y[i] * preconditioned_[i][c];
     const double previous = beta;
-    beta = residual();  // recomputed, not the recursive estimate
+    beta = residual();              // recomputed, not the recursive estimate
     if (!(beta < previous)) break;  // stagnation: report it, do not loop
   }
   report.residual = beta / reference;

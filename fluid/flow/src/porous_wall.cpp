@@ -74,7 +74,8 @@ std::vector<PressureLink> PorousBaffle::prepare(const FvMesh& m, const std::vect
   for (std::size_t k = 0; k < n; ++k) {
     const PorousFacePair& pr = pairs_[k];
     const double S = pair_area(m, pr), R = law_.resistance(state_.velocity[k]);
-    const double dp = extrapolated_face_pressure(m, pr.from, p, gx, gy) - extrapolated_face_pressure(m, pr.to, p, gx, gy);
+    const double dp =
+        extrapolated_face_pressure(m, pr.from, p, gx, gy) - extrapolated_face_pressure(m, pr.to, p, gx, gy);
     lagged_[k] = S * dp / R;
     link_[k] = S / (R * dt_over_rho);
     links[k] = {m.inner_cell(pr.from), m.inner_cell(pr.to), link_[k]};

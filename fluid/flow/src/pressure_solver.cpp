@@ -17,8 +17,7 @@ struct PressureSolver::Impl {
   int n = 0;
   Eigen::SparseMatrix<double> A;
   std::vector<Eigen::Triplet<double>> triplets;
-  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
-                           Eigen::IncompleteCholesky<double>>
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>>
       cg_ic;
   bool analysed = false;
   std::vector<std::pair<int, int>> link_pattern;  // the links' cells when the pattern was analysed

@@ -18,10 +18,9 @@ void pressure_boundary_values(const FvMesh& m, const std::vector<double>& p, con
   }
 }
 
-void predictor_fluxes(const FvMesh& m, const Boundaries& bc, const std::vector<double>& u,
-                      const std::vector<double>& v, const std::vector<double>& p, const std::vector<double>& gpx,
-                      const std::vector<double>& gpy, double k, const std::vector<double>& G,
-                      std::vector<double>& F) {
+void predictor_fluxes(const FvMesh& m, const Boundaries& bc, const std::vector<double>& u, const std::vector<double>& v,
+                      const std::vector<double>& p, const std::vector<double>& gpx, const std::vector<double>& gpy,
+                      double k, const std::vector<double>& G, std::vector<double>& F) {
   const int nf = m.faces();
   F.assign(nf, 0.0);
   double imbalance = 0.0, far_area = 0.0;
@@ -45,13 +44,17 @@ void predictor_fluxes(const FvMesh& m, const Boundaries& bc, const std::vector<d
     Side s = m.side(f, &pos);
     const BoundarySide& side = bc[s];
     switch (side.kind) {
-      case BoundaryKind::Wall: F[f] = G.empty() ? 0.0 : G[f]; break;
+      case BoundaryKind::Wall:
+        F[f] = G.empty() ? 0.0 : G[f];
+        break;
       case BoundaryKind::FarField:
         F[f] = side.u[pos] * m.sx[f] + side.v[pos] * m.sy[f];
         far_area += m.area[f];
         break;
       case BoundaryKind::Axis:
-      case BoundaryKind::Symmetry: F[f] = 0.0; break;
+      case BoundaryKind::Symmetry:
+        F[f] = 0.0;
+        break;
     }
     imbalance += (a >= 0 ? 1.0 : -1.0) * F[f];  // outward
   }

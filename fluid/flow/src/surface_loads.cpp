@@ -1,7 +1,7 @@
 // Surface pressures, dp at the structure nodes and wall velocities, see surface_loads.hpp.
 #include "cosim/flow/surface_loads.hpp"
 
-#include "cosim/mapping.hpp"
+#include "cosim/common/mapping.hpp"
 
 #include <algorithm>
 #include <cmath>

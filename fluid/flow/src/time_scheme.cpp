@@ -4,8 +4,8 @@
 
 #include "cosim/flow/ale_solver.hpp"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 
 namespace cosim::flow {
 

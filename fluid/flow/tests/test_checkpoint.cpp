@@ -2,13 +2,13 @@
 // attempt. The fluid's state is the C-grid (with its elliptic solver's history)
 // and the flow solver; both are saved and restored, and the repeated step must
 // give the same grid, velocity and pressure to the last bit.
-#include "cosim/config.hpp"
+#include "cosim/common/config.hpp"
+#include "cosim/common/geometry.hpp"
+#include "cosim/common/recorder.hpp"
+#include "cosim/common/run_settings.hpp"
+#include "cosim/common/threads.hpp"
 #include "cosim/flow/ale_solver.hpp"
 #include "cosim/flow/fluid_adapter.hpp"
-#include "cosim/geometry.hpp"
-#include "cosim/recorder.hpp"
-#include "cosim/run_settings.hpp"
-#include "cosim/threads.hpp"
 #include "cosim/grid/c_grid.hpp"
 
 #include <gtest/gtest.h>

@@ -19,7 +19,9 @@ using testing::rectangle;
 // A smooth random displacement field: a few Fourier modes with random phases,
 // amplitudes and frequencies; the radial part vanishes on the axis (s = 0).
 struct RandomMotion {
-  struct Mode { double kx, ky, phase_x, phase_y, omega, ax, ay; };
+  struct Mode {
+    double kx, ky, phase_x, phase_y, omega, ax, ay;
+  };
   std::vector<Mode> modes;
   explicit RandomMotion(unsigned seed, double amplitude) {
     std::mt19937 gen(seed);
@@ -118,8 +120,8 @@ TEST(GridMotion, RigidTranslationOfTheCGridSweepsTheTranslationFlux) {
 
 // Uniform axial flow (axisymmetric) or uniform oblique flow (planar) with
 // prescribed far-field values on every non-axis side.
-double uniform_flow_error(Geometry geo, PressureMethod method, Predictor predictor = Predictor::Heun,
-                          double cfl = 0.5, TimeScheme scheme = TimeScheme::Euler, double pressure_tolerance = 1e-9) {
+double uniform_flow_error(Geometry geo, PressureMethod method, Predictor predictor = Predictor::Heun, double cfl = 0.5,
+                          TimeScheme scheme = TimeScheme::Euler, double pressure_tolerance = 1e-9) {
   const double U = geo == Geometry::Planar ? 0.7 : 0.0, V = 1.3;
   RandomMotion motion(11, 0.06);
   StructuredGrid base = rectangle(16, 14, 0.0, 1.0, 0.0, 1.0);
@@ -155,8 +157,8 @@ TEST(GeometricConservationLaw, UniformFlowStaysUniformOnRandomlyMovingGrid) {
     for (PressureMethod method : {PressureMethod::ConjugateGradientIC, PressureMethod::ConjugateGradientMultigrid}) {
       double err = uniform_flow_error(geo, method);
       RecordProperty(geo == Geometry::Planar ? "planar_error" : "axisymmetric_error", std::to_string(err));
-      std::printf("GCL %s: max deviation from uniform flow %.3e\n",
-                  geo == Geometry::Planar ? "planar" : "axisymmetric", err);
+      std::printf("GCL %s: max deviation from uniform flow %.3e\n", geo == Geometry::Planar ? "planar" : "axisymmetric",
+                  err);
       EXPECT_LT(err, 1e-12);
     }
 }

@@ -9,9 +9,9 @@
 #include "cosim/flow/implicit_momentum.hpp"
 #include "test_grids.hpp"
 
+#include <gtest/gtest.h>
 #include <Eigen/Sparse>
 #include <Eigen/SparseLU>
-#include <gtest/gtest.h>
 
 #include <cmath>
 
@@ -87,7 +87,8 @@ TEST(ImplicitMomentum, LineSweepsConvergeToTheSparseLuSolutionAtCfl50) {
     Eigen::VectorXd x = lu.solve(Eigen::Map<const Eigen::VectorXd>(rhs.data(), m.cells()));
     const std::vector<double>& got = radial ? du : dv;
     double err = 0, size = 0;
-    for (int c = 0; c < m.cells(); ++c) err = std::max(err, std::abs(got[c] - x[c])), size = std::max(size, std::abs(x[c]));
+    for (int c = 0; c < m.cells(); ++c)
+      err = std::max(err, std::abs(got[c] - x[c])), size = std::max(size, std::abs(x[c]));
     std::printf("implicit predictor, %s component: %d sweeps, max |du - LU| / max |du| = %.2e\n",
                 radial ? "radial" : "axial", r.sweeps, err / size);
     EXPECT_LT(err / size, 1e-11);

@@ -95,10 +95,10 @@ struct RunOptions {
   Predictor predictor = Predictor::Heun;
   double cfl = 0.4;
   TimeScheme scheme = TimeScheme::Euler;
-  bool unsteady = false;  // g(t) and the exact initial pressure
-  int steps = 0;          // > 0: this many equal steps to t_end instead of the CFL number
-  bool moving = true;     // the breathing grid, or the curved grid at rest
-  double t_end = 0.4;     // started from the exact field, so any time will do
+  bool unsteady = false;       // g(t) and the exact initial pressure
+  int steps = 0;               // > 0: this many equal steps to t_end instead of the CFL number
+  bool moving = true;          // the breathing grid, or the curved grid at rest
+  double t_end = 0.4;          // started from the exact field, so any time will do
   bool nonorthogonal = false;  // the pressure gradient's non-orthogonal part implicit
 };
 
@@ -177,8 +177,8 @@ Errors difference(const Errors& a, const Errors& b) {
 TEST(ManufacturedSolution, CurvedMovingAxisymmetricGridSecondOrder) {
   Errors a = run(12), b = run(24), c = run(48);
   double ou = std::log2(b.u / c.u), op = std::log2(b.p / c.p);
-  std::printf("MMS velocity L2 %.3e %.3e %.3e (orders %.2f %.2f); pressure L2 %.3e %.3e %.3e (orders %.2f %.2f)\n",
-              a.u, b.u, c.u, std::log2(a.u / b.u), ou, a.p, b.p, c.p, std::log2(a.p / b.p), op);
+  std::printf("MMS velocity L2 %.3e %.3e %.3e (orders %.2f %.2f); pressure L2 %.3e %.3e %.3e (orders %.2f %.2f)\n", a.u,
+              b.u, c.u, std::log2(a.u / b.u), ou, a.p, b.p, c.p, std::log2(a.p / b.p), op);
   EXPECT_GE(ou, 1.8);
   EXPECT_GE(op, 1.5);
 }
@@ -189,8 +189,10 @@ TEST(ManufacturedSolution, CurvedMovingAxisymmetricGridImplicitPredictorCfl2) {
   const RunOptions o{Predictor::Implicit, 2.0};
   Errors a = run(12, o), b = run(24, o), c = run(48, o);
   double ou = std::log2(b.u / c.u), op = std::log2(b.p / c.p);
-  std::printf("MMS implicit CFL 2: velocity L2 %.3e %.3e %.3e (orders %.2f %.2f); pressure L2 %.3e %.3e %.3e (orders %.2f %.2f)\n",
-              a.u, b.u, c.u, std::log2(a.u / b.u), ou, a.p, b.p, c.p, std::log2(a.p / b.p), op);
+  std::printf(
+      "MMS implicit CFL 2: velocity L2 %.3e %.3e %.3e (orders %.2f %.2f); pressure L2 %.3e %.3e %.3e (orders %.2f "
+      "%.2f)\n",
+      a.u, b.u, c.u, std::log2(a.u / b.u), ou, a.p, b.p, c.p, std::log2(a.p / b.p), op);
   EXPECT_GE(ou, 1.8);
   EXPECT_GE(op, 1.5);
 }
@@ -209,17 +211,20 @@ TEST(ManufacturedSolution, Bdf2SteadyStateDependsOnTheStepOnlyThroughRhieChow) {
   o.cfl = 8.0;
   Errors lagged_b = run(16, o);
   Errors lagged = difference(lagged_a, lagged_b);
-  std::printf("MMS steady, BDF2 without the non-orthogonal pressure term, CFL 1 and 8: velocity difference %.3e, "
-              "pressure %.3e\n", lagged.u, lagged.p);
+  std::printf(
+      "MMS steady, BDF2 without the non-orthogonal pressure term, CFL 1 and 8: velocity difference %.3e, "
+      "pressure %.3e\n",
+      lagged.u, lagged.p);
   o.cfl = 1.0, o.nonorthogonal = true;
   Errors a = run(16, o);
   o.cfl = 8.0;
   Errors b = run(16, o);
   Errors d = difference(a, b);
-  std::printf("MMS steady, BDF2 at CFL 1 and 8: velocity L2 errors %.4e %.4e, difference %.3e; pressure %.4e %.4e, "
-              "difference %.3e\n",
-              a.u, b.u, d.u, a.p, b.p, d.p);
-  EXPECT_LT(d.u, 0.15 * a.u);   // against the velocity's discretisation error
+  std::printf(
+      "MMS steady, BDF2 at CFL 1 and 8: velocity L2 errors %.4e %.4e, difference %.3e; pressure %.4e %.4e, "
+      "difference %.3e\n",
+      a.u, b.u, d.u, a.p, b.p, d.p);
+  EXPECT_LT(d.u, 0.15 * a.u);    // against the velocity's discretisation error
   EXPECT_LT(3 * d.u, lagged.u);  // the non-orthogonal term removes the O(dt) part
 }
 
@@ -238,11 +243,11 @@ TimeOrder time_order(TimeScheme scheme, int steps, bool nonorthogonal) {
   o.steps = 4 * steps;
   Errors c = run(16, o);
   Errors d1 = difference(a, b), d2 = difference(b, c);
-  std::printf("MMS in time, %s%s, N = %d, %d, %d: velocity differences %.3e %.3e (order %.2f), pressure %.3e %.3e "
-              "(order %.2f); error against the exact field at 4N: velocity %.3e, pressure %.3e\n",
-              scheme == TimeScheme::Bdf2 ? "BDF2" : "Euler", nonorthogonal ? " (implicit non-orthogonal pressure)" : "",
-              steps, 2 * steps, 4 * steps, d1.u, d2.u,
-              std::log2(d1.u / d2.u), d1.p, d2.p, std::log2(d1.p / d2.p), c.u, c.p);
+  std::printf(
+      "MMS in time, %s%s, N = %d, %d, %d: velocity differences %.3e %.3e (order %.2f), pressure %.3e %.3e "
+      "(order %.2f); error against the exact field at 4N: velocity %.3e, pressure %.3e\n",
+      scheme == TimeScheme::Bdf2 ? "BDF2" : "Euler", nonorthogonal ? " (implicit non-orthogonal pressure)" : "", steps,
+      2 * steps, 4 * steps, d1.u, d2.u, std::log2(d1.u / d2.u), d1.p, d2.p, std::log2(d1.p / d2.p), c.u, c.p);
   return {std::log2(d1.u / d2.u), std::log2(d1.p / d2.p)};
 }
 

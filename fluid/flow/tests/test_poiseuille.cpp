@@ -89,10 +89,11 @@ void check_order(const char* name, Errors (*run)(int, Predictor, double), Predic
                  double cfl = 0.5) {
   Errors coarse = run(8, predictor, cfl), mid = run(16, predictor, cfl), fine = run(32, predictor, cfl);
   double order_l2 = std::log2(mid.l2 / fine.l2), order_inf = std::log2(mid.linf / fine.linf);
-  std::printf("%s: L2 error %.3e %.3e %.3e (order %.2f), Linf %.3e %.3e %.3e (order %.2f), "
-              "pressure gradient / exact %.5f %.5f %.5f\n",
-              name, coarse.l2, mid.l2, fine.l2, order_l2, coarse.linf, mid.linf, fine.linf, order_inf, coarse.dpdx,
-              mid.dpdx, fine.dpdx);
+  std::printf(
+      "%s: L2 error %.3e %.3e %.3e (order %.2f), Linf %.3e %.3e %.3e (order %.2f), "
+      "pressure gradient / exact %.5f %.5f %.5f\n",
+      name, coarse.l2, mid.l2, fine.l2, order_l2, coarse.linf, mid.linf, fine.linf, order_inf, coarse.dpdx, mid.dpdx,
+      fine.dpdx);
   EXPECT_GT(order_l2, 1.8);
   EXPECT_GT(std::log2(coarse.l2 / mid.l2), 1.8);
   EXPECT_LT(fine.linf, 2e-3);

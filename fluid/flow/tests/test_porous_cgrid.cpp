@@ -6,10 +6,10 @@
 // law holds between the wall-face pressures at every pair. Also: the pressure
 // solver's iterations with the baffle's links on the multigrid levels or in
 // the CG operator only, on the C-9 case's grid.
+#include "cosim/common/geometry.hpp"
 #include "cosim/flow/ale_solver.hpp"
 #include "cosim/flow/gradients.hpp"
 #include "cosim/flow/projection.hpp"
-#include "cosim/geometry.hpp"
 #include "cosim/grid/c_grid.hpp"
 
 #include <gtest/gtest.h>
@@ -115,12 +115,13 @@ TEST(PorousCGrid, DiskConservesMassAndFollowsTheLawAtEveryPair) {
       loads_error = std::max(loads_error, std::abs(law.pressure_difference(w) - (pw[ni - 1 - k] - pw[k])) / dp_max);
       w_min = std::min(w_min, w), w_max = std::max(w_max, w);
     }
-    std::printf("porous disk, %s law, 40 steps at CFL 10: max |div| / V %.2e 1/s (U / first cell 50 1/s), "
-                "through-flow %.6f m^3/s/rad (pairs %.6f, into the upper surface %.6f, skirt %.1e), "
-                "w %.4f..%.4f m/s, step law error / max dp %.2e, law with the loads' wall pressures %.2e, "
-                "pressure iterations %d\n",
-                quadratic ? "quadratic" : "linear", worst, lower, sum_pairs, -upper, skirt, w_min, w_max, law_error,
-                loads_error, rep.pressure_iterations);
+    std::printf(
+        "porous disk, %s law, 40 steps at CFL 10: max |div| / V %.2e 1/s (U / first cell 50 1/s), "
+        "through-flow %.6f m^3/s/rad (pairs %.6f, into the upper surface %.6f, skirt %.1e), "
+        "w %.4f..%.4f m/s, step law error / max dp %.2e, law with the loads' wall pressures %.2e, "
+        "pressure iterations %d\n",
+        quadratic ? "quadratic" : "linear", worst, lower, sum_pairs, -upper, skirt, w_min, w_max, law_error,
+        loads_error, rep.pressure_iterations);
     EXPECT_LT(worst, 1e-6);  // the pressure solve's tolerance 1e-12 of the flux norm
     EXPECT_NEAR(lower, sum_pairs, 1e-14);
     EXPECT_NEAR(-upper, sum_pairs, 1e-14);
@@ -144,8 +145,8 @@ TEST(PorousCGrid, PressureIterationsWithLinksOnTheLevels) {
   for (int variant : {1, 0, 2, 3, 4}) {
     FlowProperties p;
     p.predictor = Predictor::Implicit;
-    p.pressure.method = variant == 2 || variant == 4 ? PressureMethod::ConjugateGradientIC
-                                                     : PressureMethod::ConjugateGradientMultigrid;
+    p.pressure.method =
+        variant == 2 || variant == 4 ? PressureMethod::ConjugateGradientIC : PressureMethod::ConjugateGradientMultigrid;
     p.pressure.links_in_preconditioner = variant == 1;
     const double rated_flow = variant >= 3 ? 0.0 : 0.508;
     Disk d(gs, spherical_cap(2.1336, M_PI / 3, 25, 0.0), p, porous_law_from_rating(rated_flow, 124.54, 0.0), 5.49);
@@ -156,8 +157,7 @@ TEST(PorousCGrid, PressureIterationsWithLinksOnTheLevels) {
       total += r.pressure_iterations, worst = std::max(worst, r.pressure_iterations);
     }
     mean[variant] = double(total) / steps;
-    std::printf("C-9 grid, %s: %.2f CG iterations per step (at most %d)\n", names[variant], mean[variant],
-                worst);
+    std::printf("C-9 grid, %s: %.2f CG iterations per step (at most %d)\n", names[variant], mean[variant], worst);
   }
   EXPECT_LE(mean[1], mean[0]);  // the kept setting (links on every level) converges at least as fast
 }

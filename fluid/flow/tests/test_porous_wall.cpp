@@ -40,12 +40,11 @@ AleFlowSolver make_plate(const Plate& c) {
   props.pressure.method = c.method, props.pressure.tolerance = 1e-13;
   props.predictor = c.predictor;
   props.pressure.links_in_preconditioner = c.links_in_preconditioner;
-  StructuredGrid g = c.axisymmetric
-                         ? testing::rectangle(c.ni, c.nj, 0, 1, 0, 1,
-                                              [](double s, double t, double& x, double& y) {
-                                                x = kWidth * t, y = kLength * (1 - s);
-                                              })
-                         : testing::rectangle(c.ni, c.nj, 0.0, kLength, 0.0, kWidth);
+  StructuredGrid g =
+      c.axisymmetric
+          ? testing::rectangle(c.ni, c.nj, 0, 1, 0, 1,
+                               [](double s, double t, double& x, double& y) { x = kWidth * t, y = kLength * (1 - s); })
+          : testing::rectangle(c.ni, c.nj, 0.0, kLength, 0.0, kWidth);
   AleFlowSolver s(g, c.axisymmetric ? Geometry::Axisymmetric : Geometry::Planar, props);
   Boundaries& bc = s.boundaries();
   bc[Side::West].kind = bc[Side::East].kind = BoundaryKind::Wall;
@@ -100,8 +99,8 @@ void check_plate(const char* name, Plate c) {
     // Linear: dp = 12 w; quadratic: 6 w + 6 w |w|; both w = 1 m/s at rho f L = 12 Pa.
     c.law = quadratic ? PorousLaw{6.0, 6.0} : PorousLaw{12.0, 0.0};
     Result r = run_to_steady(c);
-    std::printf("%s, %s law: %d steps, w error %.2e, law error (wall-face dp) %.2e, max |div| / (Q/V) %.2e\n",
-                name, quadratic ? "quadratic" : "linear", r.steps, r.w_error, r.law_error, r.divergence);
+    std::printf("%s, %s law: %d steps, w error %.2e, law error (wall-face dp) %.2e, max |div| / (Q/V) %.2e\n", name,
+                quadratic ? "quadratic" : "linear", r.steps, r.w_error, r.law_error, r.divergence);
     EXPECT_LT(r.w_error, 1e-8) << name;
     EXPECT_LT(r.law_error, 1e-8) << name;
     EXPECT_LT(r.divergence, 1e-10) << name;

@@ -1,6 +1,6 @@
 // The "fluid" section's predictor keys (fluid_settings.hpp, docs/fluid.md):
 // defaults, the CFL bound of each predictor, and errors that name the key.
-#include "cosim/config.hpp"
+#include "cosim/common/config.hpp"
 #include "cosim/flow/fluid_settings.hpp"
 
 #include <gtest/gtest.h>
@@ -93,7 +93,8 @@ TEST(FluidSettings, DensityAndViscosityAreTheCaseAir) {
   EXPECT_NEAR(s.flow.density, 0.90925, 0.5e-5);
   EXPECT_NEAR(s.flow.kinematic_viscosity, 1.6938e-5 / 0.90925, 1e-9);
   const Config bad = Config::from_json(nlohmann::json::parse(
-      std::string(R"({"air": {"altitude_m": 3000}, "fluid": {"kinematic_viscosity_m2_per_s": 1.5e-5, )") + kGrid + "}}"));
+      std::string(R"({"air": {"altitude_m": 3000}, "fluid": {"kinematic_viscosity_m2_per_s": 1.5e-5, )") + kGrid +
+      "}}"));
   ParticipantAir bad_air(CaseAir::parse(bad));
   try {
     flow::parse_fluid_settings(bad.section("fluid"), bad_air);
@@ -157,8 +158,8 @@ TEST(FluidSettings, SnapshotEveryGivesEvenlySpacedTimesMergedWithTheList) {
   EXPECT_NEAR(t[3], 0.2, 1e-15);
   EXPECT_NEAR(t[4], 0.3, 1e-15);
   const std::vector<double> later = flow::snapshot_schedule(s, 0.15, 0.3);  // a run starting at 0.15 s
-  EXPECT_NEAR(later.front(), 0.05, 1e-15);  // the list is kept; the adapter skips past times
-  EXPECT_EQ(later.size(), 3u);              // 0.05, 0.2 (on both lists), 0.3
+  EXPECT_NEAR(later.front(), 0.05, 1e-15);                             // the list is kept; the adapter skips past times
+  EXPECT_EQ(later.size(), 3u);                                         // 0.05, 0.2 (on both lists), 0.3
   EXPECT_EQ(flow::snapshot_schedule(parse(""), 0.0, 3.0).size(), 6u);  // default list only
   EXPECT_EQ(error_path(R"("snapshot_every_s": 0)"), "fluid.snapshot_every_s");
   EXPECT_EQ(error_path(R"("snapshot_every_s": -1)"), "fluid.snapshot_every_s");

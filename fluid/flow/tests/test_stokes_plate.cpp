@@ -75,10 +75,11 @@ double observed_order(TimeScheme scheme, int steps) {
   Result a = oscillating_plate(scheme, steps), b = oscillating_plate(scheme, 2 * steps),
          c = oscillating_plate(scheme, 4 * steps);
   const double d1 = rms_difference(a.u, b.u), d2 = rms_difference(b.u, c.u);
-  std::printf("Stokes plate, %s, %d/%d/%d steps per period: L2 error against the exact wave %.3e %.3e %.3e; "
-              "differences %.3e %.3e, observed order %.2f\n",
-              scheme == TimeScheme::Bdf2 ? "BDF2" : "Euler", steps, 2 * steps, 4 * steps, a.error, b.error, c.error,
-              d1, d2, std::log2(d1 / d2));
+  std::printf(
+      "Stokes plate, %s, %d/%d/%d steps per period: L2 error against the exact wave %.3e %.3e %.3e; "
+      "differences %.3e %.3e, observed order %.2f\n",
+      scheme == TimeScheme::Bdf2 ? "BDF2" : "Euler", steps, 2 * steps, 4 * steps, a.error, b.error, c.error, d1, d2,
+      std::log2(d1 / d2));
   return std::log2(d1 / d2);
 }
 

@@ -2,9 +2,9 @@
 // exact for a uniform pressure difference; the conservative mapping does the
 // same work on any structure motion as the CFD wall pressure does on the wall
 // motion that the structure imposes through the kinematic map.
+#include "cosim/common/mapping.hpp"
 #include "cosim/flow/surface_loads.hpp"
 #include "cosim/grid/grid_settings.hpp"
-#include "cosim/mapping.hpp"
 
 #include <gtest/gtest.h>
 
@@ -42,7 +42,8 @@ SurfacePressure field(const grid::SurfaceLayout& L, double (*upper)(double), dou
 
 TEST(LoadsMapping, UniformPressureDifferenceMapsExactly) {
   const grid::SurfaceLayout L = c9_layout();
-  SurfacePressure sp = field(L, [](double) { return -3.0; }, [](double) { return 9.5; });
+  SurfacePressure sp = field(
+      L, [](double) { return -3.0; }, [](double) { return 9.5; });
   for (bool axisymmetric : {true, false}) {
     NodeLoads c = conservative_node_loads(sp, L, cap(), 1, axisymmetric);
     for (double dp : c.dp) EXPECT_NEAR(dp, 12.5, 1e-12);
@@ -57,7 +58,8 @@ TEST(LoadsMapping, UniformPressureDifferenceMapsExactly) {
 TEST(LoadsMapping, ConservativeMappingDoesTheWorkOfTheCfdPressure) {
   const grid::SurfaceLayout L = c9_layout();
   const Meridian s = cap();
-  SurfacePressure sp = field(L, [](double x) { return std::sin(7 * x) - x; }, [](double x) { return std::cos(13 * x); });
+  SurfacePressure sp = field(
+      L, [](double x) { return std::sin(7 * x) - x; }, [](double x) { return std::cos(13 * x); });
   for (int degree : {1, 3}) {
     NodeLoads loads = conservative_node_loads(sp, L, s, degree, true);
     LagrangeMap N(normalized_arc_length(s.r, s.y), L.sigma, degree);

@@ -1,13 +1,13 @@
-// The kernels on several threads (cosim/threads.hpp, fluid.threads): the
+// The kernels on several threads (cosim/common/threads.hpp, fluid.threads): the
 // multigrid V-cycle and operator and the implicit predictor's sweeps give the
 // same bits on 2 and 3 threads as on 1; the CG, whose dot products sum in
 // blocks on more than one thread, agrees within its tolerance and gives the
 // same bits on 2 and 3 threads.
 #include "../src/multigrid.hpp"
+#include "cosim/common/threads.hpp"
 #include "cosim/flow/ale_solver.hpp"
 #include "cosim/flow/implicit_momentum.hpp"
 #include "cosim/flow/pressure_solver.hpp"
-#include "cosim/threads.hpp"
 #include "test_grids.hpp"
 
 #include <gtest/gtest.h>
@@ -147,7 +147,8 @@ TEST(ThreadCount, ResolvesZeroToTheAvailableCoresAndHonoursOmpNumThreads) {
   ::setenv("OMP_NUM_THREADS", "junk", 1);
   EXPECT_EQ(resolve_threads(2), 2);
   if (had) ::setenv("OMP_NUM_THREADS", saved.c_str(), 1);
-  else ::unsetenv("OMP_NUM_THREADS");
+  else
+    ::unsetenv("OMP_NUM_THREADS");
 }
 
 }  // namespace

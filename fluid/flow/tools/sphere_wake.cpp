@@ -15,7 +15,7 @@
 // (i = 0, j = 0 at the rear pole). In the body frame the axial velocity there
 // is v - V_body; the recirculation ends where it changes sign (linear
 // interpolation between vertices of the last /fields snapshot).
-#include "cosim/recorder.hpp"
+#include "cosim/common/recorder.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -34,12 +34,12 @@ int main(int argc, char** argv) {
   } check_cd, check_ls, check_drag, check_through;
   for (int a = 4; a < argc; ++a) {
     std::string o = argv[a];
-    if (o == "--check-cd" && a + 2 < argc)
-      check_cd = {true, std::stod(argv[a + 1]), std::stod(argv[a + 2])}, a += 2;
+    if (o == "--check-cd" && a + 2 < argc) check_cd = {true, std::stod(argv[a + 1]), std::stod(argv[a + 2])}, a += 2;
     else if (o == "--check-ls" && a + 2 < argc)
       check_ls = {true, std::stod(argv[a + 1]), std::stod(argv[a + 2])}, a += 2;
     else if (o == "--check-mean-drag" && a + 4 < argc)
-      check_drag = {true, std::stod(argv[a + 3]), std::stod(argv[a + 4]), std::stod(argv[a + 1]), std::stod(argv[a + 2])},
+      check_drag = {true, std::stod(argv[a + 3]), std::stod(argv[a + 4]), std::stod(argv[a + 1]),
+                    std::stod(argv[a + 2])},
       a += 4;
     else if (o == "--check-through-flow" && a + 4 < argc)
       check_through = {true, std::stod(argv[a + 3]), std::stod(argv[a + 4]), std::stod(argv[a + 1]),
@@ -90,15 +90,18 @@ int main(int argc, char** argv) {
     const double mean = mean_over("/forces/drag", check_drag, n);
     std::printf("mean /forces/drag over %g..%g s (%d records) = %.5f N\n", check_drag.t0, check_drag.t1, n, mean);
     if (n == 0) ++failed;
-    else verdict("mean drag [N]", mean, check_drag);
+    else
+      verdict("mean drag [N]", mean, check_drag);
   }
   if (check_through.on) {
     int n = 0;
-    const double ratio = mean_over("/porosity/flow_rate", check_through, n) / (-body_v * M_PI * diameter * diameter / 4);
+    const double ratio =
+        mean_over("/porosity/flow_rate", check_through, n) / (-body_v * M_PI * diameter * diameter / 4);
     std::printf("mean through-flow ratio over %g..%g s (%d records) = %.5f\n", check_through.t0, check_through.t1, n,
                 ratio);
     if (n == 0) ++failed;
-    else verdict("through-flow ratio", ratio, check_through);
+    else
+      verdict("through-flow ratio", ratio, check_through);
   }
   if (last < 0) return (check_ls.on || failed) ? 1 : 0;
   char group[64];

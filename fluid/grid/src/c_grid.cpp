@@ -72,9 +72,9 @@ void check_body(const Meridian& body, const GridSettings& s) {
                                 " m from its apex, beyond the far field (fluid.grid.far_field_radius_m = " +
                                 std::to_string(s.far_field_radius_m) + " m)");
   if (!(arc > s.first_cell_m))
-    throw std::invalid_argument("grid: the body is collapsed: its arc length " + std::to_string(arc) +
-                                " m is not longer than the first cell (fluid.grid.first_cell_m = " +
-                                std::to_string(s.first_cell_m) + " m)");
+    throw std::invalid_argument(
+        "grid: the body is collapsed: its arc length " + std::to_string(arc) +
+        " m is not longer than the first cell (fluid.grid.first_cell_m = " + std::to_string(s.first_cell_m) + " m)");
   if (std::abs(body.r.front()) > 1e-6 * arc)
     throw std::invalid_argument("grid: the body's first node (the apex) is at r = " + std::to_string(body.r.front()) +
                                 " m, off the symmetry axis");

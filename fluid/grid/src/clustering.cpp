@@ -51,8 +51,7 @@ std::vector<double> two_sided_stretching(int cells, double first, double last) {
   for (int k = 0; k <= cells; ++k) {
     const double xi = static_cast<double>(k) / cells;
     double u;
-    if (uniform_u)
-      u = xi;
+    if (uniform_u) u = xi;
     else if (B > 1.0)
       u = 0.5 * (1.0 + std::tanh(d * (xi - 0.5)) / std::tanh(0.5 * d));
     else

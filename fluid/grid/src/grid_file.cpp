@@ -1,6 +1,6 @@
 #include "cosim/grid/grid_file.hpp"
 
-#include "cosim/h5_handle.hpp"
+#include "cosim/common/h5_handle.hpp"
 
 #include <stdexcept>
 #include <vector>
@@ -68,8 +68,7 @@ GridFile::GridFile(const std::string& file, const SurfaceLayout& layout, int nj)
   const hsize_t d3[3] = {0, m.ni1, m.nj1}, d1[3] = {0, 0, 0};
   m.x = m.create("x", 3, d3, "m");
   m.y = m.create("y", 3, d3, "m");
-  const char* names[6] = {"time", "iterations", "min_jacobian", "worst_wall_angle", "max_skewness",
-                          "max_aspect_ratio"};
+  const char* names[6] = {"time", "iterations", "min_jacobian", "worst_wall_angle", "max_skewness", "max_aspect_ratio"};
   const char* units[6] = {"s", "1", "m2", "deg", "1", "1"};
   for (int k = 0; k < 6; ++k) m.series[k] = m.create(names[k], 1, d1, units[k]);
 }
@@ -82,7 +81,8 @@ void GridFile::append(double time, const StructuredGrid& g, int iterations, cons
     throw std::invalid_argument(m.name + ": grid size differs from the file's");
   m.append(m.x, 3, g.x.data());
   m.append(m.y, 3, g.y.data());
-  const double values[6] = {time, static_cast<double>(iterations), q.min_jacobian, q.worst_wall_angle_deg,
+  const double values[6] = {time,           static_cast<double>(iterations),
+                            q.min_jacobian, q.worst_wall_angle_deg,
                             q.max_skewness, q.max_aspect_ratio};
   for (int k = 0; k < 6; ++k) m.append(m.series[k], 1, &values[k]);
   ++m.frames;

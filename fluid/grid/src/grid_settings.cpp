@@ -16,9 +16,10 @@ GridSettings parse(const Config& c) {
   if (s.body == BodyKind::ThinShell) {
     s.skirt_cells = static_cast<int>(c.integer_or("skirt_cells", s.skirt_cells, 2, 64));
     if ((s.cells_around - s.skirt_cells) % 2 != 0)
-      throw c.error("skirt_cells", "cells_around - skirt_cells must be even (upper and lower surfaces share "
-                                   "their nodes), got " + std::to_string(s.cells_around) + " - " +
-                                   std::to_string(s.skirt_cells));
+      throw c.error("skirt_cells",
+                    "cells_around - skirt_cells must be even (upper and lower surfaces share "
+                    "their nodes), got " +
+                        std::to_string(s.cells_around) + " - " + std::to_string(s.skirt_cells));
     if ((s.cells_around - s.skirt_cells) / 2 < 4)
       throw c.error("cells_around", "leaves fewer than 4 cells on each surface of the shell");
     s.thickness_m = c.real_or("thickness_m", s.thickness_m, Bounds::positive());
@@ -37,8 +38,8 @@ GridSettings parse(const Config& c) {
       static_cast<int>(c.integer_or("max_update_iterations", s.max_update_iterations, 1, 10000000));
   s.continuation_steps = static_cast<int>(c.integer_or("continuation_steps", s.continuation_steps, 0, 10000));
   if (s.far_field_radius_m <= 10.0 * s.first_cell_m)
-    throw c.error("far_field_radius_m", "must be well beyond the first cell (" + std::to_string(s.first_cell_m) +
-                                            " m)");
+    throw c.error("far_field_radius_m",
+                  "must be well beyond the first cell (" + std::to_string(s.first_cell_m) + " m)");
   return s;
 }
 

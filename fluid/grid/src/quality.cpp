@@ -97,8 +97,8 @@ std::string format_quality(const QualityReport& q) {
                 "first-cell err %.2f%%  skew %.3f at (%d,%d)  aspect %.1f at (%d,%d)  folded %d",
                 q.min_jacobian, q.min_jacobian_cell.i, q.min_jacobian_cell.j, q.min_scaled_jacobian,
                 q.worst_wall_angle_deg, q.worst_wall_node, q.worst_skirt_angle_deg, 100.0 * q.worst_first_cell_error,
-                q.max_skewness, q.max_skewness_cell.i, q.max_skewness_cell.j, q.max_aspect_ratio,
-                q.max_aspect_cell.i, q.max_aspect_cell.j, q.folded_cells);
+                q.max_skewness, q.max_skewness_cell.i, q.max_skewness_cell.j, q.max_aspect_ratio, q.max_aspect_cell.i,
+                q.max_aspect_cell.j, q.folded_cells);
   return line;
 }
 

@@ -1,7 +1,7 @@
 #include "cosim/grid/surface_curve.hpp"
 
+#include "cosim/common/mapping.hpp"
 #include "cosim/grid/clustering.hpp"
-#include "cosim/mapping.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -34,14 +34,13 @@ Meridian resample_body(const Meridian& curve, const SurfaceLayout& L, int degree
   const double length = s.back();
   const double tol = 1e-3 * length;
   if (std::abs(curve.r.front()) > tol)
-    throw std::invalid_argument("grid surface: the first node (apex) is not on the axis: r = " +
-                                std::to_string(curve.r.front()) + " m");
+    throw std::invalid_argument(
+        "grid surface: the first node (apex) is not on the axis: r = " + std::to_string(curve.r.front()) + " m");
   if (L.body == BodyKind::Solid && std::abs(curve.r.back()) > tol)
-    throw std::invalid_argument("grid surface: a solid body's last node is not on the axis: r = " +
-                                std::to_string(curve.r.back()) + " m");
+    throw std::invalid_argument(
+        "grid surface: a solid body's last node is not on the axis: r = " + std::to_string(curve.r.back()) + " m");
   Meridian out;
-  resample_curve(curve.r, curve.y, L.sigma, std::min<int>(degree, static_cast<int>(curve.size()) - 1), out.r,
-                 out.y);
+  resample_curve(curve.r, curve.y, L.sigma, std::min<int>(degree, static_cast<int>(curve.size()) - 1), out.r, out.y);
   out.r.front() = 0.0;
   if (L.body == BodyKind::Solid) out.r.back() = 0.0;
   return out;

@@ -4,7 +4,7 @@
 // scripts/make_c9_inflation_shapes.py.
 #pragma once
 
-#include "cosim/geometry.hpp"
+#include "cosim/common/geometry.hpp"
 
 #include <cmath>
 

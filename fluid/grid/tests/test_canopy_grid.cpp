@@ -77,16 +77,19 @@ TEST(CanopyGrid, SmoothRandomDeformationsKeepEveryJacobianPositive) {
     worst_sweeps = std::max(worst_sweeps, r.iterations);
   }
   std::cout << "[random deformations] min scaled Jacobian " << min_sj << ", most sweeps " << worst_sweeps << "\n";
-  EXPECT_GT(min_sj, 0.39);  // 0.3956 (docs/grid.md: 0.40)
+  EXPECT_GT(min_sj, 0.39);       // 0.3956 (docs/grid.md: 0.40)
   EXPECT_LE(worst_sweeps, 110);  // 105
 }
 
-// Initial conical shape (cone 25 degrees from the axis under a 0.4 m cap) -> apex-first inflation -> full opening -> breathing
+// Initial conical shape (cone 25 degrees from the axis under a 0.4 m cap) -> apex-first inflation -> full opening ->
+// breathing
 // -> apex indentation, with the system falling; updated frame to frame.
 TEST(CanopyGrid, ScriptedInflationSequenceStaysValid) {
   GridSettings s;
   CGrid grid(s);
-  struct Frame { double cap_length, cap_angle, dip; };
+  struct Frame {
+    double cap_length, cap_angle, dip;
+  };
   std::vector<Frame> frames;
   for (int n = 0; n <= 8; ++n) {  // the cap grows from the apex
     const double f = n / 8.0;
@@ -98,8 +101,8 @@ TEST(CanopyGrid, ScriptedInflationSequenceStaysValid) {
   int most_sweeps = 0;
   for (std::size_t n = 0; n < frames.size(); ++n) {
     const double payload = -0.05 * n;  // the far field translates with the payload
-    const Meridian m = cap_cone(kC9Meridian, frames[n].cap_length, frames[n].cap_angle, 25, payload + 3.0,
-                                frames[n].dip);
+    const Meridian m =
+        cap_cone(kC9Meridian, frames[n].cap_length, frames[n].cap_angle, 25, payload + 3.0, frames[n].dip);
     const SolveReport r = n == 0 ? grid.generate(m, payload) : grid.update(m, payload);
     const QualityReport q = assess_quality(grid.grid(), grid.layout(), s.first_cell_m);
     EXPECT_TRUE(r.converged) << "frame " << n;
@@ -112,9 +115,9 @@ TEST(CanopyGrid, ScriptedInflationSequenceStaysValid) {
   EXPECT_GT(min_jac, 0.0);
   std::cout << "[inflation sequence] min Jacobian " << min_jac << " m2, min scaled Jacobian " << min_sj
             << ", worst wall angle " << worst_wall << " deg, most sweeps per update " << most_sweeps << "\n";
-  EXPECT_GT(min_sj, 0.46);         // 0.4663 (docs/grid.md: 0.47)
-  EXPECT_LT(worst_wall, 1e-9);     // 1.1e-12 deg: the first eta line leaves the wall at 90 degrees
-  EXPECT_LE(most_sweeps, 40);      // 38
+  EXPECT_GT(min_sj, 0.46);      // 0.4663 (docs/grid.md: 0.47)
+  EXPECT_LT(worst_wall, 1e-9);  // 1.1e-12 deg: the first eta line leaves the wall at 90 degrees
+  EXPECT_LE(most_sweeps, 40);   // 38
 }
 
 TEST(CanopyGrid, UpdateMatchesAFromScratchSolve) {

@@ -1,7 +1,7 @@
 // The grid file (grid.h5): every frame written is read back bit for bit, and a
 // file that cannot be created is an error naming it.
+#include "cosim/common/recorder.hpp"
 #include "cosim/grid/grid_file.hpp"
-#include "cosim/recorder.hpp"
 
 #include <gtest/gtest.h>
 
@@ -33,7 +33,7 @@ TEST(GridFile, FramesAndSeriesReadBackExactly) {
   const std::vector<double> y = read_dataset(file, "/grid/y", dims);
   for (std::size_t v = 0; v < g.vertices(); ++v) {
     EXPECT_EQ(x[g.vertices() + v], 0.1 * v + 1);  // the second frame
-    EXPECT_EQ(y[v], 1.0 / (v + 1.0));              // the first
+    EXPECT_EQ(y[v], 1.0 / (v + 1.0));             // the first
   }
   EXPECT_EQ(read_dataset(file, "/grid/time", dims), (std::vector<double>{0.0, 0.5}));
   EXPECT_EQ(read_dataset(file, "/grid/iterations", dims), (std::vector<double>{7.0, 8.0}));

@@ -21,8 +21,7 @@ BandJacobian::BandJacobian(const OdeSystem& system)
     if (j >= 0 && j < n_) out_of_band_[j] = true;
 }
 
-int BandJacobian::evaluate(const RhsCall& rhs, double* y, const double* f0, const double* w,
-                           double h, SUNMatrix J) {
+int BandJacobian::evaluate(const RhsCall& rhs, double* y, const double* f0, const double* w, double h, SUNMatrix J) {
   const double srur = std::sqrt(UNIT_ROUNDOFF);
   double fnorm = 0.0;  // weighted RMS norm of f0
   for (int i = 0; i < n_; ++i) fnorm += (f0[i] * w[i]) * (f0[i] * w[i]);

@@ -25,8 +25,7 @@ class BandJacobian {
   explicit BandJacobian(const OdeSystem& system);
   // J (a SUNBandMatrix of the system's bandwidths) at state y (restored on
   // return) with f0 = f(t, y); weights: the error weights; h: the step size.
-  int evaluate(const RhsCall& rhs, double* y, const double* f0, const double* weights, double h,
-               SUNMatrix J);
+  int evaluate(const RhsCall& rhs, double* y, const double* f0, const double* weights, double h, SUNMatrix J);
   long rhs_evals() const { return rhs_evals_; }
 
  private:

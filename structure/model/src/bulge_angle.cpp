@@ -48,7 +48,7 @@ BulgeSolution solve_bulge_angle(double w, double c, double dp, double hoop_stiff
       return out;
     }
   }
-  const double rho = w / c;             // ratio constructed width / chord
+  const double rho = w / c;                  // ratio constructed width / chord
   const double one_minus_rho = (c - w) / c;  // exact for rho ~ 1
   const double kappa = std::min(adp * w / (2.0 * hoop_stiffness), kMaxHoopStrainParameter);
 

@@ -51,7 +51,8 @@ struct CvodeIntegrator::Impl {
   }
 
   void check(int flag, const char* call) const {
-    if (flag < 0) throw CvodeError(std::string(call) + " failed: " + flag_name(flag) + call_rhs.reason(), flag_name(flag));
+    if (flag < 0)
+      throw CvodeError(std::string(call) + " failed: " + flag_name(flag) + call_rhs.reason(), flag_name(flag));
   }
 
   static int rhs(realtype t, N_Vector yv, N_Vector ydot, void* user) {
@@ -66,8 +67,7 @@ struct CvodeIntegrator::Impl {
     realtype h = 0.0;
     CVodeGetCurrentStep(self->mem, &h);
     return self->jacobian.evaluate([&](const double* y, double* f) { return self->call_rhs(t, y, f); },
-                                   N_VGetArrayPointer(yv), N_VGetArrayPointer(fy), N_VGetArrayPointer(self->ewt), h,
-                                   J);
+                                   N_VGetArrayPointer(yv), N_VGetArrayPointer(fy), N_VGetArrayPointer(self->ewt), h, J);
   }
 
   void create(double t0, const std::vector<double>& y0) {

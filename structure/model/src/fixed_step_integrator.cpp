@@ -39,10 +39,14 @@ ARKODE_ERKTableID explicit_table(Table table) {
 
 std::string table_name(Table table) {
   switch (table) {
-    case Table::rk2: return "rk2";
-    case Table::rk3: return "rk3";
-    case Table::trbdf2: return "trbdf2";
-    case Table::esdirk3: return "esdirk3";
+    case Table::rk2:
+      return "rk2";
+    case Table::rk3:
+      return "rk3";
+    case Table::trbdf2:
+      return "trbdf2";
+    case Table::esdirk3:
+      return "esdirk3";
   }
   return "?";
 }
@@ -65,7 +69,7 @@ struct FixedStepIntegrator::Impl {
   bool jacobian_kept = false;  // window_jacobian belongs to (window_t, window_y)
   double window_t = 0.0, h = 0.0;
   std::vector<double> window_y, f0, weights;
-  bool window_start = false;   // the next Jacobian request is the window's first
+  bool window_start = false;  // the next Jacobian request is the window's first
   long jacobians = 0, jacobian_f0_evals = 0;
   IntegratorStats before_reinit;  // ARKODE's counts before the last ARKStepReInit
   long jacobian_rhs_offset = 0;   // Jacobian RHS calls of the run a restart continues
@@ -152,7 +156,8 @@ struct FixedStepIntegrator::Impl {
     check(ARKStepSetErrHandlerFn(mem, &GuardedRhs::error_handler, &call_rhs), "ARKStepSetErrHandlerFn");
     check(ARKStepSetUserData(mem, this), "ARKStepSetUserData");
     check(ARKStepSVtolerances(mem, settings.relative_tolerance, atol), "ARKStepSVtolerances");
-    check(ARKStepSetTableNum(mem, implicit_table(settings.table), explicit_table(settings.table)), "ARKStepSetTableNum");
+    check(ARKStepSetTableNum(mem, implicit_table(settings.table), explicit_table(settings.table)),
+          "ARKStepSetTableNum");
     if (!implicit) return;
     NLS = SUNNonlinSol_Newton(y, ctx);
     if (!NLS) throw IntegratorError("SUNNonlinSol_Newton failed", "ARK_MEM_FAIL");
@@ -189,7 +194,7 @@ struct FixedStepIntegrator::Impl {
 };
 
 FixedStepIntegrator::FixedStepIntegrator(OdeSystem& system, double t0, const std::vector<double>& y0,
-                               const FixedStepSettings& settings)
+                                         const FixedStepSettings& settings)
     : impl_(std::make_unique<Impl>(system, settings)), t_(t0) {
   check_start(system, y0, settings.absolute_tolerance, "FixedStepIntegrator");
   if (settings.substeps < 1 || settings.max_substep < 0.0)
@@ -213,13 +218,12 @@ void FixedStepIntegrator::advance_to(double t_end, long step) {
   m.before_reinit.newton_iters += before.newton_iters, m.before_reinit.newton_fails += before.newton_fails;
   m.before_reinit.error_test_fails += before.error_test_fails;
   // A fresh start: no stage predictor, step counter or Jacobian age carried from the last window.
-  if (is_implicit(m.settings.table))
-    m.check(ARKStepReInit(m.mem, nullptr, &Impl::rhs, t_, m.y), "ARKStepReInit");
+  if (is_implicit(m.settings.table)) m.check(ARKStepReInit(m.mem, nullptr, &Impl::rhs, t_, m.y), "ARKStepReInit");
   else
     m.check(ARKStepReInit(m.mem, &Impl::rhs, nullptr, t_, m.y), "ARKStepReInit");
   const double max_h = m.settings.max_substep;
-  const int substeps =
-      max_h > 0.0 ? std::max(1, static_cast<int>(std::ceil((t_end - t_) / max_h * (1.0 - 1e-12)))) : m.settings.substeps;
+  const int substeps = max_h > 0.0 ? std::max(1, static_cast<int>(std::ceil((t_end - t_) / max_h * (1.0 - 1e-12))))
+                                   : m.settings.substeps;
   m.h = (t_end - t_) / substeps;
   double t = t_;
   for (int i = 0; i < substeps; ++i) {
@@ -231,8 +235,8 @@ void FixedStepIntegrator::advance_to(double t_end, long step) {
     ARKStepGetCurrentTime(m.mem, &t);
     std::ostringstream o;
     o.precision(10);
-    o << name() << " (" << substeps << " substeps) failed with " << flag_name(flag)
-      << " at coupling step " << step << ", t = " << t << " s (advancing to " << t_end << " s)";
+    o << name() << " (" << substeps << " substeps) failed with " << flag_name(flag) << " at coupling step " << step
+      << ", t = " << t << " s (advancing to " << t_end << " s)";
     o << m.call_rhs.reason();
     throw IntegratorError(o.str(), flag_name(flag));
   }

@@ -22,8 +22,8 @@ void add_straight_lines(ChainShape& shape, double xs, double ys, int line_nodes)
 }
 }  // namespace
 
-ChainShape cone_cap_shape(double radial_length, int canopy_nodes, double line_length, int line_nodes,
-                          double line_angle, double cone_angle) {
+ChainShape cone_cap_shape(double radial_length, int canopy_nodes, double line_length, int line_nodes, double line_angle,
+                          double cone_angle) {
   const double S = radial_length;
   const double skirt_r = line_length * std::sin(line_angle);
   const double skirt_y = line_length * std::cos(line_angle);

@@ -1,7 +1,7 @@
 // MsdAdapter: see msd_adapter.hpp.
 #include "cosim/structure/msd_adapter.hpp"
 
-#include "cosim/log.hpp"
+#include "cosim/common/log.hpp"
 #include "cosim/structure/msd_model.hpp"
 #include "cosim/structure/parameters.hpp"
 
@@ -41,8 +41,8 @@ class MsdAdapter : public StructureAdapter {
                         "CALA horizontal-member tension per unit radial length per canopy node");
     id_.volume = r.series("/structure/canopy/volume", "m^3", 0,
                           "volume of revolution of the canopy meridian, closed by the skirt plane");
-    id_.pressure_force = r.series("/structure/pressure_axial_force", "N", 0,
-                                  "axial resultant of the CALA pressure loads, whole canopy");
+    id_.pressure_force =
+        r.series("/structure/pressure_axial_force", "N", 0, "axial resultant of the CALA pressure loads, whole canopy");
     id_.reaction = r.series("/structure/support_reaction", "N", 0,
                             "axial force of the fixed support (apex or payload), whole system; 0 when released");
     id_.py = r.series("/payload/position", "m", 0, "payload axial position");
@@ -53,14 +53,16 @@ class MsdAdapter : public StructureAdapter {
     id_.power = r.series("/structure/power", "W", 5,
                          "whole system: rate of work of the pressure loads, normal dampers, meridional and line "
                          "dampers, line and payload drag, and the support; their sum is d/dt of /structure/energy");
-    id_.steps = r.series("/structure/integrator_steps", "1", 0,
-                         "internal steps of the structure's integrator since the start (CVODE's, or the DIRK's substeps)");
+    id_.steps =
+        r.series("/structure/integrator_steps", "1", 0,
+                 "internal steps of the structure's integrator since the start (CVODE's, or the DIRK's substeps)");
 
     // Fixed data: the model as built.
     const auto& m = model_.node_mass();
     r.write_matrix("/structure/model/node_mass", "kg", m, m.size(), 0, "lumped mass per radial, apex to payload");
     std::vector<double> l0, k, c;
-    for (const auto& s : model_.segments()) l0.push_back(s.rest_length), k.push_back(s.stiffness), c.push_back(s.damping);
+    for (const auto& s : model_.segments())
+      l0.push_back(s.rest_length), k.push_back(s.stiffness), c.push_back(s.damping);
     r.write_matrix("/structure/model/rest_length", "m", l0, l0.size(), 0, "constructed segment lengths");
     r.write_matrix("/structure/model/stiffness", "N/m", k, k.size(), 0, "meridional spring constants km, per radial");
     r.write_matrix("/structure/model/damping", "N s/m", c, c.size(), 0, "meridional damping constants Cm, per radial");
@@ -219,7 +221,8 @@ class MsdAdapter : public StructureAdapter {
     psi_before_diagnose_ = model_.bulge_angle_memory();
     d_ = model_.diagnose(y.data());
     for (double v : d_.psi)
-      if (!std::isfinite(v)) throw std::runtime_error("structure: non-finite bulge angle at step " + std::to_string(step_));
+      if (!std::isfinite(v))
+        throw std::runtime_error("structure: non-finite bulge angle at step " + std::to_string(step_));
   }
 
   InterfaceState state() const {
@@ -236,8 +239,8 @@ class MsdAdapter : public StructureAdapter {
   }
 
   struct Ids {
-    Recorder::SeriesId cx, cy, cu, cv, lx, ly, lu, lv, tension, psi, hoop, volume, pressure_force, reaction, py, pv,
-        pa, pf, energy, power, steps;
+    Recorder::SeriesId cx, cy, cu, cv, lx, ly, lu, lv, tension, psi, hoop, volume, pressure_force, reaction, py, pv, pa,
+        pf, energy, power, steps;
   };
 
   struct Checkpoint {
@@ -253,7 +256,7 @@ class MsdAdapter : public StructureAdapter {
   double t_;
   long step_ = 0;
   double peak_force_ = 0.0, peak_time_ = 0.0;  // of the load cell, over the run so far
-  std::vector<double> psi_before_diagnose_;     // the bulge-angle memory the last diagnose() started from
+  std::vector<double> psi_before_diagnose_;    // the bulge-angle memory the last diagnose() started from
   // Each window starts CVODE afresh (implicit coupling's save_checkpoint()):
   // y at a window start is the whole integrator state, and a checkpoint exact.
   bool windows_restart_cvode_ = false;

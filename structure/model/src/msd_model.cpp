@@ -94,7 +94,8 @@ void MsdModel::set_pressure(const std::vector<double>& dp) {
     throw std::invalid_argument("pressure has " + std::to_string(dp.size()) + " values, the canopy has " +
                                 std::to_string(n_) + " nodes");
   for (std::size_t i = 0; i < dp.size(); ++i)
-    if (!std::isfinite(dp[i])) throw std::invalid_argument("pressure at canopy node " + std::to_string(i) + " is not finite");
+    if (!std::isfinite(dp[i]))
+      throw std::invalid_argument("pressure at canopy node " + std::to_string(i) + " is not finite");
   dp_ = dp;
 }
 
@@ -185,10 +186,8 @@ void MsdModel::evaluate(const double* y) {
     nx_[k] = nx, ny_[k] = ny;
     if (k > 0) {  // at the apex R = 0: no chord, no pressure force
       const double trib = 0.5 * (len_[k - 1] + (k < n_ - 1 ? len_[k] : 0.0));  // current radial length
-      if (!mass_per_area_.empty())
-        added_mass_[k] = mass_per_area_[k] * trib * 2.0 * px_[k] * std::sin(kPi / p_.gores);
-      const CalaLoad load =
-          cala_load_per_length(dp_[k], px_[k], w_[k], nx, ny, p_.gores, p_.fabric_stiffness, psi_[k]);
+      if (!mass_per_area_.empty()) added_mass_[k] = mass_per_area_[k] * trib * 2.0 * px_[k] * std::sin(kPi / p_.gores);
+      const CalaLoad load = cala_load_per_length(dp_[k], px_[k], w_[k], nx, ny, p_.gores, p_.fabric_stiffness, psi_[k]);
       fx_[k] += trib * load.fr;
       fy_[k] += trib * load.fy;
       if (power) power_.pressure += trib * (load.fr * vx_[k] + load.fy * vy_[k]);
@@ -294,7 +293,7 @@ CvodeSettings cvode_settings(const MsdModel& model) {
   const auto& i = model.parameters().integrator;
   CvodeSettings s;
   s.linear_solver = i.linear_solver == IntegratorSettings::LinearSolver::dense ? CvodeSettings::LinearSolver::dense
-                                                                              : CvodeSettings::LinearSolver::band;
+                                                                               : CvodeSettings::LinearSolver::band;
   s.relative_tolerance = i.relative_tolerance;
   s.absolute_tolerance = model.absolute_tolerances();
   s.max_steps = i.max_steps;
@@ -308,7 +307,10 @@ FixedStepSettings fixed_step_settings(const MsdModel& model) {
   FixedStepSettings s;
   using M = IntegratorSettings::Method;
   using T = FixedStepSettings::Table;
-  s.table = i.method == M::rk2 ? T::rk2 : i.method == M::trbdf2 ? T::trbdf2 : i.method == M::esdirk3 ? T::esdirk3 : T::rk3;
+  s.table = i.method == M::rk2       ? T::rk2
+            : i.method == M::trbdf2  ? T::trbdf2
+            : i.method == M::esdirk3 ? T::esdirk3
+                                     : T::rk3;
   s.substeps = std::max(1, i.substeps);
   s.max_substep = i.substeps > 0 ? 0.0 : i.max_substep;
   s.newton_iterations = i.newton_iterations;

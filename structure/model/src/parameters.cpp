@@ -22,14 +22,15 @@ void parse_starting_motion(const Config& c, MsdParameters& p) {
     p.initial_velocity = c.real_or("initial_velocity_m_per_s", p.tow_velocity, speed);
     if (p.initial_velocity != p.tow_velocity)
       throw c.error("initial_velocity_m_per_s", "a towed system starts at the tow velocity (tow_velocity_m_per_s = " +
-                                                std::to_string(p.tow_velocity) + " m/s); leave this key out");
+                                                    std::to_string(p.tow_velocity) + " m/s); leave this key out");
     return;
   }
   if (c.has("tow_velocity_m_per_s")) throw c.error("tow_velocity_m_per_s", "applies to \"support\": \"towed\" only");
   p.initial_velocity = c.real_or("initial_velocity_m_per_s", 0.0, speed);
   if (p.support != Support::released && p.initial_velocity != 0.0)
-    throw c.error("initial_velocity_m_per_s", "a held support (apex_fixed, payload_fixed) starts at rest; use "
-                                          "\"support\": \"released\" or \"towed\"");
+    throw c.error("initial_velocity_m_per_s",
+                  "a held support (apex_fixed, payload_fixed) starts at rest; use "
+                  "\"support\": \"released\" or \"towed\"");
 }
 
 // The integrator: the tolerances serve both methods (CVODE's error control,
@@ -49,8 +50,9 @@ void parse_integrator(const Config& integ, IntegratorSettings& it) {
   if (it.method == IntegratorSettings::Method::cvode) {
     for (const char* key : {"substeps_per_coupling_step", "max_substep_s", "newton_iterations_per_stage"})
       if (integ.has(key))
-        throw integ.error(key, "applies to a fixed-step method (\"rk2\", \"rk3\", \"trbdf2\", \"esdirk3\") only; "
-                               "CVODE chooses its own steps");
+        throw integ.error(key,
+                          "applies to a fixed-step method (\"rk2\", \"rk3\", \"trbdf2\", \"esdirk3\") only; "
+                          "CVODE chooses its own steps");
     it.linear_solver = integ.string_or("linear_solver", "band", {"band", "dense"}) == "dense"
                            ? IntegratorSettings::LinearSolver::dense
                            : IntegratorSettings::LinearSolver::band;
@@ -106,8 +108,7 @@ MsdParameters parse_msd_parameters(const Config& c, ParticipantAir& air) {
   p.air_density = air.density(c, "air_density_kg_per_m3", nonneg);
   p.gravity = c.real_or("gravity_m_per_s2", 9.80665, nonneg);
 
-  const std::string support =
-      c.string_or("support", "released", {"released", "apex_fixed", "payload_fixed", "towed"});
+  const std::string support = c.string_or("support", "released", {"released", "apex_fixed", "payload_fixed", "towed"});
   p.support = support == "apex_fixed"      ? Support::apex_fixed
               : support == "payload_fixed" ? Support::payload_fixed
               : support == "towed"         ? Support::towed

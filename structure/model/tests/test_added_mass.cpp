@@ -26,7 +26,8 @@ TEST(InterfaceAddedMass, AccelerationSolvesTheAugmentedMassMatrix) {
   const int n = model.canopy_nodes();
   auto position = [&](int k, double& px, double& py) {
     if (k == 0) px = 0.0, py = y[0];
-    else px = y[2 + 4 * (k - 1)], py = y[2 + 4 * (k - 1) + 1];
+    else
+      px = y[2 + 4 * (k - 1)], py = y[2 + 4 * (k - 1) + 1];
   };
   for (int k = 1; k < n; ++k) {
     const int o = 2 + 4 * (k - 1);  // apex [y, v], then [x, y, u, v] per node

@@ -57,7 +57,8 @@ double exact_stretch(double t) {
 double two_masses_error(Table table, int substeps) {
   TwoMasses sys(m1, m2, force, Segment{l0, k, c});
   const double L0 = l0 + x0;
-  FixedStepIntegrator integ(sys, 0.0, {-m2 / (m1 + m2) * L0, m1 / (m1 + m2) * L0, 0.0, 0.0}, settings(table, substeps, 4));
+  FixedStepIntegrator integ(sys, 0.0, {-m2 / (m1 + m2) * L0, m1 / (m1 + m2) * L0, 0.0, 0.0},
+                            settings(table, substeps, 4));
   double worst = 0.0;
   for (int i = 1; i <= 10; ++i) {
     const double t = 0.1 * period * i;
@@ -166,7 +167,8 @@ TEST(FixedStepIntegrator, RepeatedWindowIsBitIdenticalAndSharesItsJacobian) {
     integ.reinit(0.0, start);
     integ.advance_to(1e-3, 0);
     if (load == 1.0) EXPECT_EQ(integ.state_vector(), first);
-    else EXPECT_NE(integ.state_vector(), first);
+    else
+      EXPECT_NE(integ.state_vector(), first);
   }
   EXPECT_EQ(integ.stats().jac_evals, jacobians);
   // The next window starts from a new state: a new Jacobian.

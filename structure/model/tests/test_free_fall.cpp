@@ -74,7 +74,8 @@ TEST(FreeFall, InitialVelocityMovesEveryNode) {
     integ.advance_to(t, i);
     auto s = integ.state_vector();
     const MsdDiagnostics d = model.diagnose(s.data());
-    for (std::size_t k = 0; k < d.v.size(); ++k) worst_v = std::max({worst_v, std::abs(d.v[k] - (v0 - g * t)), std::abs(d.u[k])});
+    for (std::size_t k = 0; k < d.v.size(); ++k)
+      worst_v = std::max({worst_v, std::abs(d.v[k] - (v0 - g * t)), std::abs(d.u[k])});
     worst_y = std::max(worst_y, std::abs(d.payload_position - (shape.payload_y + v0 * t - 0.5 * g * t * t)));
   }
   EXPECT_LT(worst_v, 1e-9);

@@ -3,7 +3,7 @@
 // after another trial load between the repeats (a coupling iterate): the CVODE
 // history and the bulge angles' Newton warm start are part of the checkpoint;
 // the fixed-step methods restart every step anyway.
-#include "cosim/recorder.hpp"
+#include "cosim/common/recorder.hpp"
 #include "cosim/structure/msd_adapter.hpp"
 
 #include <gtest/gtest.h>

@@ -82,8 +82,8 @@ TEST(Energy, ConservedWithoutDampingDragOrPressure) {
     ke_max = std::max(ke_max, ke);
     ratio_max = std::max(ratio_max, ratio);
   }
-  std::printf("energy over 1 s: max |E - E0| = %.3e J, max kinetic %.3e J, relative %.2e (%ld steps)\n", drift,
-              ke_max, drift / ke_max, integ.stats().steps);
+  std::printf("energy over 1 s: max |E - E0| = %.3e J, max kinetic %.3e J, relative %.2e (%ld steps)\n", drift, ke_max,
+              drift / ke_max, integ.stats().steps);
   EXPECT_LT(ratio_max, 1.0);  // R < s everywhere: no taut gore
   EXPECT_GT(ke_max, 0.1);     // it really swings
   EXPECT_LT(drift / ke_max, 1e-6);

@@ -21,7 +21,8 @@ TEST(StubShape, LinearPressureIntegratedExactly) {
 }
 
 TEST(StubShape, ParsesShapesAndNamesBadKeys) {
-  auto c = cosim::Config::from_json(nlohmann::json::parse(R"({"shape": {"type": "points", "x_m": [0.1, 1], "y_m": [0, 0]}})"));
+  auto c = cosim::Config::from_json(
+      nlohmann::json::parse(R"({"shape": {"type": "points", "x_m": [0.1, 1], "y_m": [0, 0]}})"));
   try {
     cosim::stubs::parse_shape(c.section("shape"));
     FAIL();

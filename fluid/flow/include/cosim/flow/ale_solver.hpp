@@ -17,6 +17,7 @@
 // extrapolated to t^{n+1}, the pressure increment with the BDF2 weight.
 #pragma once
 
+#include "cosim/common/state_archive.hpp"
 #include "cosim/flow/boundary_conditions.hpp"
 #include "cosim/flow/fv_mesh.hpp"
 #include "cosim/flow/implicit_momentum.hpp"
@@ -24,7 +25,6 @@
 #include "cosim/flow/nonorthogonal_pressure.hpp"
 #include "cosim/flow/porous_wall.hpp"
 #include "cosim/flow/pressure_solver.hpp"
-#include "cosim/state_archive.hpp"
 #include "cosim/flow/time_scheme.hpp"
 
 #include <functional>
@@ -38,16 +38,16 @@ namespace cosim::flow {
 enum class Predictor { Heun, Implicit };
 
 struct FlowProperties {
-  double density = 1.225;                 // [kg/m^3]
-  double kinematic_viscosity = 1.5e-5;    // [m^2/s]
-  double max_speed = 1e3;                 // divergence guard [m/s]
+  double density = 1.225;               // [kg/m^3]
+  double kinematic_viscosity = 1.5e-5;  // [m^2/s]
+  double max_speed = 1e3;               // divergence guard [m/s]
   PressureSolverSettings pressure;
   Predictor predictor = Predictor::Heun;
-  double implicit_tolerance = 1e-6;       // Implicit: stop the sweeps at max |change| / max |du| below this
+  double implicit_tolerance = 1e-6;  // Implicit: stop the sweeps at max |change| / max |du| below this
   int implicit_max_sweeps = 200;
-  int implicit_max_corrections = 20;      // BDF2: at most this many deferred-correction passes per step
+  int implicit_max_corrections = 20;           // BDF2: at most this many deferred-correction passes per step
   TimeScheme time_scheme = TimeScheme::Euler;  // Bdf2 needs Predictor::Implicit
-  bool nonorthogonal_pressure = false;         // the face gradient's non-orthogonal part implicit (nonorthogonal_pressure.hpp)
+  bool nonorthogonal_pressure = false;  // the face gradient's non-orthogonal part implicit (nonorthogonal_pressure.hpp)
 };
 
 struct StepReport {

@@ -8,8 +8,8 @@
 // collection of 2DSMesh grids with X_Y geometry and node-centred attributes.
 #pragma once
 
+#include "cosim/common/recorder.hpp"
 #include "cosim/flow/ale_solver.hpp"
-#include "cosim/recorder.hpp"
 
 #include <string>
 #include <vector>

@@ -6,15 +6,16 @@
 // the payload), i = 0 and i = ni the symmetry axis above and below the body.
 #pragma once
 
-#include "cosim/adapters.hpp"
-#include "cosim/air_settings.hpp"
-#include "cosim/config.hpp"
-#include "cosim/run_settings.hpp"
+#include "cosim/common/air_settings.hpp"
+#include "cosim/common/config.hpp"
+#include "cosim/common/run_settings.hpp"
+#include "cosim/coupler/adapters.hpp"
 
 #include <memory>
 
 namespace cosim::flow {
 
-std::unique_ptr<FluidAdapter> make_fluid_adapter(const Config& fluid_section, const RunSettings& run, ParticipantAir& air);
+std::unique_ptr<FluidAdapter> make_fluid_adapter(const Config& fluid_section, const RunSettings& run,
+                                                 ParticipantAir& air);
 
 }  // namespace cosim::flow

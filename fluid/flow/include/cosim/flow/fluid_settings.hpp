@@ -2,8 +2,8 @@
 // section (SI units, the unit in each key's name). docs/fluid.md lists them.
 #pragma once
 
-#include "cosim/air_settings.hpp"
-#include "cosim/config.hpp"
+#include "cosim/common/air_settings.hpp"
+#include "cosim/common/config.hpp"
 #include "cosim/flow/ale_solver.hpp"
 #include "cosim/grid/grid_settings.hpp"
 
@@ -26,7 +26,7 @@ struct FluidSettings {
   grid::GridSettings grid;                     // "grid" section (docs/grid.md)
   bool polar_grid = false;                     // "grid_generator": "elliptic" | "polar" (solid bodies)
   PorousLaw porosity;                          // "porosity" section (thin shell); absent or rated flow 0: solid
-  int threads = 1;                             // "threads": kernel threads, 0 = all available (cosim/threads.hpp)
+  int threads = 1;  // "threads": kernel threads, 0 = all available (cosim/common/threads.hpp)
 };
 
 // Reads and validates the "fluid" section (every error names its JSON path).

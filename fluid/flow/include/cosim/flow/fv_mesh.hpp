@@ -33,16 +33,16 @@ struct FvMesh {
   Geometry geometry = Geometry::Axisymmetric;
 
   // Cells.
-  std::vector<double> volume;    // [m^3/rad] or [m^2]
-  std::vector<double> xc, yc;    // area centroid [m]
-  std::vector<double> wedge;     // outward sum of S_x over the cell's faces [m^2/rad] (axisymmetric) or 0
+  std::vector<double> volume;  // [m^3/rad] or [m^2]
+  std::vector<double> xc, yc;  // area centroid [m]
+  std::vector<double> wedge;   // outward sum of S_x over the cell's faces [m^2/rad] (axisymmetric) or 0
   // Faces.
-  std::vector<double> sx, sy;    // area vector [m^2/rad] or [m]
-  std::vector<double> fx, fy;    // edge midpoint [m]
-  std::vector<double> area;      // |S| [m^2/rad] or [m]
-  std::vector<int> minus, plus;  // cells on the -S and +S side, -1 outside
-  std::vector<double> plus_weight;  // linear interpolation weight of the plus cell (interior faces)
-  std::vector<double> normal_coeff; // |S|^2 / (S . d), d = centre-to-centre (interior) or centre-to-face (boundary)
+  std::vector<double> sx, sy;        // area vector [m^2/rad] or [m]
+  std::vector<double> fx, fy;        // edge midpoint [m]
+  std::vector<double> area;          // |S| [m^2/rad] or [m]
+  std::vector<int> minus, plus;      // cells on the -S and +S side, -1 outside
+  std::vector<double> plus_weight;   // linear interpolation weight of the plus cell (interior faces)
+  std::vector<double> normal_coeff;  // |S|^2 / (S . d), d = centre-to-centre (interior) or centre-to-face (boundary)
 
   int cells() const { return ni * nj; }
   int nxi() const { return (ni + 1) * nj; }

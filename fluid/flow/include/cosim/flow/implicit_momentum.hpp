@@ -13,7 +13,8 @@
 // velocity stays uniform on a moving grid (GCL: both sides vanish). The matrix
 // is strictly diagonally dominant (row sum of its off-diagonal magnitudes
 // <= diagonal - V^n), so symmetric line Gauss–Seidel sweeps (lines along j,
-// across the thin wall cells) converge at any CFL number; first order in time, like the rest of the step (ale_solver.hpp).
+// across the thin wall cells) converge at any CFL number; first order in time, like the rest of the step
+// (ale_solver.hpp).
 #pragma once
 
 #include "cosim/flow/fv_mesh.hpp"
@@ -34,7 +35,7 @@ class ImplicitMomentum {
   void assemble(const FvMesh& mesh, double nu, double dt, const std::vector<double>& relative_flux);
   // Solves for both velocity increments; ru, rv are the right-hand sides
   // [m^4/s per radian], du, dv start from zero. The two components on two
-  // threads when compute_threads() > 1 (cosim/threads.hpp), with the same bits.
+  // threads when compute_threads() > 1 (cosim/common/threads.hpp), with the same bits.
   ImplicitSolveReport solve(const std::vector<double>& ru, const std::vector<double>& rv, std::vector<double>& du,
                             std::vector<double>& dv, double tolerance, int max_sweeps) const;
 
@@ -44,7 +45,7 @@ class ImplicitMomentum {
   std::array<double, 2> symmetric_sweep(const std::vector<double>& diag, const std::vector<double>& r,
                                         std::vector<double>& d, double* scratch) const;
 
-  const FvMesh* mesh_ = nullptr;  // the mesh of the last assemble()
+  const FvMesh* mesh_ = nullptr;         // the mesh of the last assemble()
   std::vector<double> diag_u_, diag_v_;  // the radial diagonal carries the hoop term as well
   // Per face: the weight of the plus cell in the minus cell's row (to_minus) and
   // of the minus cell in the plus cell's row (to_plus), both >= 0.

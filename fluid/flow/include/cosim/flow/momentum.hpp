@@ -23,9 +23,9 @@
 namespace cosim::flow {
 
 struct MomentumWorkspace {
-  std::vector<double> ub, vb;                     // boundary face velocities (by face)
-  std::vector<double> gux, guy, gvx, gvy;         // unlimited cell gradients
-  std::vector<double> lux, luy, lvx, lvy;         // limited gradients for convection
+  std::vector<double> ub, vb;              // boundary face velocities (by face)
+  std::vector<double> gux, guy, gvx, gvy;  // unlimited cell gradients
+  std::vector<double> lux, luy, lvx, lvy;  // limited gradients for convection
 };
 
 // R(u) for both components [m^4/s^2 per radian, i.e. V times an acceleration].

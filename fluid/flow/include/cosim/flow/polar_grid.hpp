@@ -7,7 +7,7 @@
 // Selected by "grid_generator": "polar" in the fluid section.
 #pragma once
 
-#include "cosim/geometry.hpp"
+#include "cosim/common/geometry.hpp"
 #include "cosim/grid/structured_grid.hpp"
 
 namespace cosim::flow {

@@ -38,7 +38,7 @@ enum class PressureMethod { ConjugateGradientIC, ConjugateGradientMultigrid };
 struct PressureSolverSettings {
   // The case file's defaults (fluid.pressure, docs/fluid.md).
   PressureMethod method = PressureMethod::ConjugateGradientMultigrid;
-  double tolerance = 1e-9;   // residual / reference norm
+  double tolerance = 1e-9;  // residual / reference norm
   int max_iterations = 500;
   bool links_in_preconditioner = true;  // multigrid: carry the links to the smoothers and coarse levels
 };

@@ -48,8 +48,7 @@ void divergence(const FvMesh& mesh, const std::vector<double>& flux, std::vector
 
 // Step 3 for the fluxes and the cell velocities.
 void correct_fluxes(const FvMesh& mesh, const std::vector<double>& q, std::vector<double>& flux);
-void correct_velocity(const FvMesh& mesh, const std::vector<double>& q, std::vector<double>& u,
-                      std::vector<double>& v, std::vector<double>& work_faces, std::vector<double>& gx,
-                      std::vector<double>& gy);
+void correct_velocity(const FvMesh& mesh, const std::vector<double>& q, std::vector<double>& u, std::vector<double>& v,
+                      std::vector<double>& work_faces, std::vector<double>& gx, std::vector<double>& gy);
 
 }  // namespace cosim::flow

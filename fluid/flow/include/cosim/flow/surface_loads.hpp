@@ -21,7 +21,7 @@
 //                  is N^T M N, never negative; a uniform dp maps exactly.
 #pragma once
 
-#include "cosim/geometry.hpp"
+#include "cosim/common/geometry.hpp"
 #include "cosim/grid/surface_curve.hpp"
 
 #include <vector>

@@ -40,12 +40,12 @@ enum class TimeScheme { Euler, Bdf2 };
 // The time level n-1 that BDF2 reads: part of the solver's state (and of its
 // checkpoint), so that a restart repeats a step bit for bit.
 struct PreviousTimeLevel {
-  bool valid = false;               // false before the first step: that step is Euler
-  double dt = 0.0;                  // t^n - t^{n-1} [s]
-  std::vector<double> u, v;         // cell velocities at t^{n-1} [m/s]
-  std::vector<double> volume;       // cell volumes at t^{n-1} [m^3/rad or m^2]
-  std::vector<double> swept;        // swept face volumes from grid n-1 to grid n [m^3/rad or m^2]
-  std::vector<double> flux;         // fluid face fluxes of level n-1 [m^3/s per radian or m^2/s]
+  bool valid = false;          // false before the first step: that step is Euler
+  double dt = 0.0;             // t^n - t^{n-1} [s]
+  std::vector<double> u, v;    // cell velocities at t^{n-1} [m/s]
+  std::vector<double> volume;  // cell volumes at t^{n-1} [m^3/rad or m^2]
+  std::vector<double> swept;   // swept face volumes from grid n-1 to grid n [m^3/rad or m^2]
+  std::vector<double> flux;    // fluid face fluxes of level n-1 [m^3/s per radian or m^2/s]
 };
 
 struct TimeWeights {

@@ -8,7 +8,7 @@
 //       assess_quality(grid.grid(), grid.layout(), ...);
 #pragma once
 
-#include "cosim/geometry.hpp"
+#include "cosim/common/geometry.hpp"
 #include "cosim/grid/boundary.hpp"
 #include "cosim/grid/elliptic_solver.hpp"
 #include "cosim/grid/grid_settings.hpp"
@@ -56,7 +56,6 @@ class CGrid {
   void predict_motion();
   void extrapolated_start(double far_shift);
   void record_step(double far_shift, bool converged);
-
 
   GridSettings settings_;
   SolverOptions options_;

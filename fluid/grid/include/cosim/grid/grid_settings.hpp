@@ -3,7 +3,7 @@
 // docs/grid.md lists every key with its default.
 #pragma once
 
-#include "cosim/config.hpp"
+#include "cosim/common/config.hpp"
 
 namespace cosim::grid {
 

@@ -22,14 +22,14 @@ struct CellIndex {
 };
 
 struct QualityReport {
-  double min_jacobian = 0.0;         // [m^2], smallest corner cross product
+  double min_jacobian = 0.0;  // [m^2], smallest corner cross product
   CellIndex min_jacobian_cell;
   double min_scaled_jacobian = 0.0;  // sine of the worst corner angle
   int folded_cells = 0;
   CellIndex first_folded_cell;
   double worst_wall_angle_deg = 0.0;  // |angle - 90|, away from the skirt edge
   int worst_wall_node = -1;
-  double worst_skirt_angle_deg = 0.0; // the same on and next to the skirt edge
+  double worst_skirt_angle_deg = 0.0;   // the same on and next to the skirt edge
   double worst_first_cell_error = 0.0;  // max |h - d| / d over the wall vertices
   double max_skewness = 0.0;
   CellIndex max_skewness_cell;

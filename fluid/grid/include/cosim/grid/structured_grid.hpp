@@ -5,7 +5,7 @@
 // /grid/x in grid.h5. x is the radial coordinate r (axisymmetric) [m], y axial [m].
 #pragma once
 
-#include "cosim/state_archive.hpp"
+#include "cosim/common/state_archive.hpp"
 
 #include <cstddef>
 #include <string>
@@ -20,8 +20,7 @@ struct StructuredGrid {
   std::vector<double> x, y;
 
   StructuredGrid() = default;
-  StructuredGrid(int cells_i, int cells_j)
-      : ni(cells_i), nj(cells_j), x(vertices(), 0.0), y(vertices(), 0.0) {}
+  StructuredGrid(int cells_i, int cells_j) : ni(cells_i), nj(cells_j), x(vertices(), 0.0), y(vertices(), 0.0) {}
 
   std::size_t vertices() const { return static_cast<std::size_t>(ni + 1) * static_cast<std::size_t>(nj + 1); }
   std::size_t at(int i, int j) const { return static_cast<std::size_t>(i) * static_cast<std::size_t>(nj + 1) + j; }

@@ -9,7 +9,7 @@
 // to the axis below, resampled at sigma_i, i = 0..ni.
 #pragma once
 
-#include "cosim/geometry.hpp"
+#include "cosim/common/geometry.hpp"
 #include "cosim/grid/grid_settings.hpp"
 
 #include <vector>
@@ -19,8 +19,8 @@ namespace cosim::grid {
 struct SurfaceLayout {
   BodyKind body = BodyKind::ThinShell;
   int ni = 0;
-  int surface_cells = 0;       // m: cells along one surface of the shell (solid: ni)
-  std::vector<double> sigma;   // normalised midline arc length of the CFD surface nodes, m + 1 values
+  int surface_cells = 0;      // m: cells along one surface of the shell (solid: ni)
+  std::vector<double> sigma;  // normalised midline arc length of the CFD surface nodes, m + 1 values
 
   int upper_node(int k) const { return k; }       // midline node k on the upper surface
   int lower_node(int k) const { return ni - k; }  // and on the lower surface (thin shell)
@@ -37,8 +37,8 @@ SurfaceLayout make_layout(const GridSettings& s);
 Meridian resample_body(const Meridian& structure_curve, const SurfaceLayout& layout, int degree);
 
 // Wall row (ni + 1 points) from a resampled midline (thin shell) or surface (solid).
-void wall_points(const Meridian& resampled, const SurfaceLayout& layout, double thickness_m,
-                 std::vector<double>& r, std::vector<double>& y);
+void wall_points(const Meridian& resampled, const SurfaceLayout& layout, double thickness_m, std::vector<double>& r,
+                 std::vector<double>& y);
 
 // Unit tangents (d/ds) of a resampled thin-shell midline at its nodes; the apex
 // tangent is radial (mirror symmetry), the skirt tangent one-sided, second order.

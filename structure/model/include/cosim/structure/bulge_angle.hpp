@@ -32,8 +32,7 @@ constexpr double kMaxHoopStrainParameter = 1.0;
 // (c <= 0 is a radial at or across the axis: the closed-loop limit psi = pi);
 // dp: pressure difference [Pa]; hoop_stiffness: E_h [N/m] (> 0).
 // psi_guess: a start value (e.g. the previous root); negative for none.
-BulgeSolution solve_bulge_angle(double w, double c, double dp, double hoop_stiffness,
-                                double psi_guess = -1.0);
+BulgeSolution solve_bulge_angle(double w, double c, double dp, double hoop_stiffness, double psi_guess = -1.0);
 
 // psi - sin(psi), accurate also for small psi (no cancellation).
 double psi_minus_sin(double psi);

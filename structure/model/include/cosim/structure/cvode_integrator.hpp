@@ -20,7 +20,7 @@ struct CvodeSettings {
   std::vector<double> absolute_tolerance;  // one per component
   long max_steps = 20000;                  // per advance_to call
   int max_order = 5;
-  double max_step = 0.0;                   // 0: unlimited
+  double max_step = 0.0;  // 0: unlimited
 };
 
 using CvodeError = IntegratorError;

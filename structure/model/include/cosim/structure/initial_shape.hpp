@@ -20,8 +20,8 @@ struct ChainShape {
 // continued); a spherical top tangent to the cone; the canopy's arc length
 // equals the constructed radial length. Throws std::invalid_argument when the
 // angles leave no room for the cone (arc length too short).
-ChainShape cone_cap_shape(double radial_length, int canopy_nodes, double line_length, int line_nodes,
-                          double line_angle, double cone_angle);
+ChainShape cone_cap_shape(double radial_length, int canopy_nodes, double line_length, int line_nodes, double line_angle,
+                          double cone_angle);
 
 // The canopy straight from the apex at `canopy_angle` from the downward axis,
 // the lines straight to the payload (0 gives the chain along the axis).

@@ -3,10 +3,10 @@
 // records the structure's series in structure.h5 (names: docs/structure.md).
 #pragma once
 
-#include "cosim/adapters.hpp"
-#include "cosim/air_settings.hpp"
-#include "cosim/config.hpp"
-#include "cosim/run_settings.hpp"
+#include "cosim/common/air_settings.hpp"
+#include "cosim/common/config.hpp"
+#include "cosim/common/run_settings.hpp"
+#include "cosim/coupler/adapters.hpp"
 
 #include <memory>
 

@@ -44,9 +44,9 @@ struct MsdDiagnostics {
   std::vector<double> psi;              // bulge angle per canopy node [rad] (apex: 0)
   std::vector<double> hoop_tension;     // horizontal-member tension per canopy node [N/m]
   double payload_position = 0.0, payload_velocity = 0.0, payload_acceleration = 0.0;
-  double payload_force = 0.0;      // whole system: N x the lines' axial pull on the payload [N]
-  double support_reaction = 0.0;   // whole system: axial force of a fixed support [N] (0 if released)
-  double canopy_volume = 0.0;      // volume of revolution of the canopy meridian, skirt plane closed [m^3]
+  double payload_force = 0.0;         // whole system: N x the lines' axial pull on the payload [N]
+  double support_reaction = 0.0;      // whole system: axial force of a fixed support [N] (0 if released)
+  double canopy_volume = 0.0;         // volume of revolution of the canopy meridian, skirt plane closed [m^3]
   double pressure_axial_force = 0.0;  // whole system: axial resultant of the CALA loads [N]
   double kinetic_energy = 0.0, elastic_energy = 0.0, gravity_energy = 0.0;  // per radial [J]
   // Power budget, per radial [W]: d/dt (kinetic + elastic + gravity) equals the
@@ -93,12 +93,12 @@ class MsdModel : public OdeSystem {
   const MsdParameters& parameters() const { return p_; }
   int canopy_nodes() const { return n_; }
   int line_nodes() const { return nl_; }
-  int nodes() const { return nodes_; }  // including the payload
-  const std::vector<double>& node_mass() const { return mass_; }            // per radial [kg]
+  int nodes() const { return nodes_; }                            // including the payload
+  const std::vector<double>& node_mass() const { return mass_; }  // per radial [kg]
   const std::vector<Segment>& segments() const { return seg_; }
   const std::vector<double>& normal_damping_constant() const { return cn_; }  // per canopy node [N s/m]
-  const std::vector<double>& constructed_arc_length() const { return s0_; }  // canopy nodes [m]
-  const std::vector<double>& gore_width() const { return w_; }               // canopy nodes [m]
+  const std::vector<double>& constructed_arc_length() const { return s0_; }   // canopy nodes [m]
+  const std::vector<double>& gore_width() const { return w_; }                // canopy nodes [m]
   double total_mass_per_radial() const;
   int payload_offset() const { return payload_offset_; }
   int offset(int node) const { return offset_[node]; }
@@ -114,10 +114,10 @@ class MsdModel : public OdeSystem {
   std::vector<Segment> seg_;
   // work arrays of the last evaluation
   std::vector<double> px_, py_, vx_, vy_, fx_, fy_, len_, ex_, ey_, ten_, psi_, hoop_;
-  std::vector<double> mass_per_area_;           // interface added mass per unit area, canopy nodes [kg/m^2]
-  std::vector<double> nx_, ny_, added_mass_;    // canopy node normals and added masses of the last evaluation
+  std::vector<double> mass_per_area_;         // interface added mass per unit area, canopy nodes [kg/m^2]
+  std::vector<double> nx_, ny_, added_mass_;  // canopy node normals and added masses of the last evaluation
   double pressure_axial_ = 0.0;
-  MsdPower power_;            // of the last diagnose(), per radial
+  MsdPower power_;             // of the last diagnose(), per radial
   bool power_wanted_ = false;  // evaluate() sums power_ only for diagnose()
 };
 

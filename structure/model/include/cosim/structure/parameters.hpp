@@ -3,8 +3,8 @@
 // read through cosim::Config, so errors name the JSON path.
 #pragma once
 
-#include "cosim/air_settings.hpp"
-#include "cosim/config.hpp"
+#include "cosim/common/air_settings.hpp"
+#include "cosim/common/config.hpp"
 
 #include <string>
 
@@ -30,9 +30,9 @@ struct IntegratorSettings {
   // CVODE (adaptive BDF, restarted at every checkpoint) or a fixed-step
   // Runge-Kutta method (fixed_step_integrator.hpp) with equal substeps per coupling step.
   enum class Method { cvode, rk2, rk3, trbdf2, esdirk3 } method = Method::cvode;
-  int substeps = 0;                  // fixed step: substeps per coupling step, or (0)
-  double max_substep = 2.5e-5;       // fixed step: the fewest substeps no longer than this [s]
-  int newton_iterations = 0;         // implicit tables: per stage; 0: until converged to the tolerances
+  int substeps = 0;             // fixed step: substeps per coupling step, or (0)
+  double max_substep = 2.5e-5;  // fixed step: the fewest substeps no longer than this [s]
+  int newton_iterations = 0;    // implicit tables: per stage; 0: until converged to the tolerances
   enum class LinearSolver { band, dense } linear_solver = LinearSolver::band;
   double relative_tolerance = 1e-6;
   double position_tolerance = 1e-7;  // absolute [m]
@@ -44,34 +44,34 @@ struct IntegratorSettings {
 
 struct MsdParameters {
   // Geometry (constructed)
-  int gores = 28;                          // N, also the number of radials and lines
-  double constructed_diameter = 0.0;       // D0 [m]; canopy radial length S = D0 / 2
-  int canopy_nodes = 25;                   // n, apex .. skirt
-  int line_nodes = 15;                     // nl, strictly between skirt and payload
-  double line_length = 0.0;                // [m], skirt to payload (confluence)
+  int gores = 28;                     // N, also the number of radials and lines
+  double constructed_diameter = 0.0;  // D0 [m]; canopy radial length S = D0 / 2
+  int canopy_nodes = 25;              // n, apex .. skirt
+  int line_nodes = 15;                // nl, strictly between skirt and payload
+  double line_length = 0.0;           // [m], skirt to payload (confluence)
   // Masses
-  double payload_mass = 0.0;               // whole payload [kg]
-  double fabric_areal_density = 0.0;       // [kg/m^2]
-  double radial_linear_density = 0.0;      // radial tape/seam [kg/m]
-  double line_linear_density = 0.0;        // [kg/m]
+  double payload_mass = 0.0;           // whole payload [kg]
+  double fabric_areal_density = 0.0;   // [kg/m^2]
+  double radial_linear_density = 0.0;  // radial tape/seam [kg/m]
+  double line_linear_density = 0.0;    // [kg/m]
   // Stiffness and damping
-  double fabric_stiffness = 0.0;           // E t of the cloth [N/m], hoop and meridional
-  double radial_stiffness = 0.0;           // EA of one radial's tape/seam [N]
-  double line_stiffness = 0.0;             // EA of one suspension line [N]
-  double meridional_damping_time = 0.0;    // tau: Cm = tau * km on canopy segments [s]
-  double line_damping_time = 0.0;          // tau on line segments [s]
-  double damper_onset_strain = 1e-4;       // damper blend-in band [-]
-  double normal_damping = 0.0;             // Cn per constructed canopy area [N s/m^3]
+  double fabric_stiffness = 0.0;         // E t of the cloth [N/m], hoop and meridional
+  double radial_stiffness = 0.0;         // EA of one radial's tape/seam [N]
+  double line_stiffness = 0.0;           // EA of one suspension line [N]
+  double meridional_damping_time = 0.0;  // tau: Cm = tau * km on canopy segments [s]
+  double line_damping_time = 0.0;        // tau on line segments [s]
+  double damper_onset_strain = 1e-4;     // damper blend-in band [-]
+  double normal_damping = 0.0;           // Cn per constructed canopy area [N s/m^3]
   // Aerodynamics of lines and payload, gravity
-  double line_diameter = 0.0;              // [m]
-  double line_drag_coefficient = 0.0;      // cross-flow Cd [-]
-  double payload_drag_area = 0.0;          // Cd A of the payload [m^2]
-  double air_density = 1.225;              // [kg/m^3]
-  double gravity = 9.80665;                // [m/s^2]
+  double line_diameter = 0.0;          // [m]
+  double line_drag_coefficient = 0.0;  // cross-flow Cd [-]
+  double payload_drag_area = 0.0;      // Cd A of the payload [m^2]
+  double air_density = 1.225;          // [kg/m^3]
+  double gravity = 9.80665;            // [m/s^2]
 
   Support support = Support::released;
-  double tow_velocity = 0.0;               // towed: axial payload velocity, up positive [m/s]
-  double initial_velocity = 0.0;           // axial velocity of every node at t_start, up positive [m/s]
+  double tow_velocity = 0.0;      // towed: axial payload velocity, up positive [m/s]
+  double initial_velocity = 0.0;  // axial velocity of every node at t_start, up positive [m/s]
   InitialShapeSpec initial_shape;
   IntegratorSettings integrator;
 

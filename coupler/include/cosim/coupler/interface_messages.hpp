@@ -4,8 +4,8 @@
 // stubs' tests and the benchmarks convert through these functions only.
 #pragma once
 
-#include "cosim/interface_state.hpp"
-#include "cosim/messages.hpp"
+#include "cosim/coupler/interface_state.hpp"
+#include "cosim/proto/messages.hpp"
 
 #include <vector>
 

@@ -6,8 +6,8 @@
 // failure from its consequence and prints the summary; nothing parses logs.
 #pragma once
 
-#include "cosim/adapters.hpp"
-#include "cosim/coupling_scheme.hpp"
+#include "cosim/coupler/adapters.hpp"
+#include "cosim/coupler/coupling_scheme.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -7,7 +7,7 @@
 // coupler/Participant. Nothing malformed is ever returned as a Message.
 #pragma once
 
-#include "cosim/messages.hpp"
+#include "cosim/proto/messages.hpp"
 
 #include <zmq.hpp>
 

@@ -2,7 +2,7 @@
 // Read by the launcher and by every participant from the same case file.
 #pragma once
 
-#include "cosim/config.hpp"
+#include "cosim/common/config.hpp"
 
 namespace cosim {
 

@@ -8,7 +8,7 @@
 // hands the participant's own section ("fluid" or "structure") to the factory,
 // which must read every key it uses from it (unknown keys are errors), and the
 // case's air, which the factory asks for the density and viscosity it uses
-// (cosim/air_settings.hpp). Under --validate it prints the air it read on
+// (cosim/common/air_settings.hpp). Under --validate it prints the air it read on
 // stdout (one line, ParticipantAir::report_prefix then JSON) for the
 // launcher's check that both sides see the same air. Then it opens
 // RUN_DIR/<role>.h5, records the air under /air, connects, and runs the
@@ -18,10 +18,10 @@
 // error, 130 when interrupted (SIGINT/SIGTERM).
 #pragma once
 
-#include "cosim/adapters.hpp"
-#include "cosim/air_settings.hpp"
-#include "cosim/config.hpp"
-#include "cosim/run_settings.hpp"
+#include "cosim/common/air_settings.hpp"
+#include "cosim/common/config.hpp"
+#include "cosim/common/run_settings.hpp"
+#include "cosim/coupler/adapters.hpp"
 
 #include <functional>
 #include <memory>

@@ -8,7 +8,7 @@
 // kinetic temperature T.
 #pragma once
 
-#include "cosim/air.hpp"
+#include "cosim/common/air.hpp"
 
 namespace cosim::us1976 {
 

@@ -5,7 +5,7 @@
 // the launcher to take it.
 #pragma once
 
-#include "cosim/adapters.hpp"
+#include "cosim/coupler/adapters.hpp"
 
 #include <nlohmann/json.hpp>
 #include <zmq.hpp>

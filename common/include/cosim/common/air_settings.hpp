@@ -14,9 +14,9 @@
 // path. Keys and units: docs/case-file.md, "air".
 #pragma once
 
-#include "cosim/air.hpp"
-#include "cosim/config.hpp"
-#include "cosim/recorder.hpp"
+#include "cosim/common/air.hpp"
+#include "cosim/common/config.hpp"
+#include "cosim/common/recorder.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -81,7 +81,6 @@ class ParticipantAir {
 // The launcher's check on the two participants' report()s: a message naming
 // both paths when a quantity both read differs (relative difference above
 // 1e-9); nothing when they agree.
-std::optional<std::string> air_disagreement(const nlohmann::json& fluid_report,
-                                            const nlohmann::json& structure_report);
+std::optional<std::string> air_disagreement(const nlohmann::json& fluid_report, const nlohmann::json& structure_report);
 
 }  // namespace cosim

@@ -9,17 +9,17 @@
 // reported to the peer with an ERROR message (send_error()).
 #pragma once
 
-#include "cosim/codec.hpp"
-#include "cosim/messages.hpp"
+#include "cosim/proto/codec.hpp"
+#include "cosim/proto/messages.hpp"
 
 #include <zmq.hpp>
 
 #include <atomic>
 #include <functional>
-#include <thread>
 #include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 namespace cosim {
 
@@ -41,10 +41,10 @@ class CouplingError : public std::runtime_error {
 
 struct ParticipantOptions {
   Role role = Role::Fluid;
-  std::string endpoint;          // ipc://... or tcp://host:port
-  std::string token;             // this run's token (from the launcher)
-  std::string name;              // program name, shown to the peer
-  double timeout = 60.0;         // [s] per receive once running
+  std::string endpoint;             // ipc://... or tcp://host:port
+  std::string token;                // this run's token (from the launcher)
+  std::string name;                 // program name, shown to the peer
+  double timeout = 60.0;            // [s] per receive once running
   double handshake_timeout = 30.0;  // [s] for HELLO/ACCEPT
   // [s] before blocking on a receive, poll the socket for this long (yielding
   // the core between polls): a process that blocks for the peer's solve pays
@@ -110,7 +110,7 @@ class Participant {
   zmq::socket_t socket_, monitor_;
   void start_zap_handler();
 
-  std::thread zap_thread_;           // the fluid's ZAP handler (CURVE)
+  std::thread zap_thread_;  // the fluid's ZAP handler (CURVE)
   std::atomic<bool> zap_stop_{false};
   bool connected_ = false;  // handshake done: a disconnect now means the peer is lost
   int peer_fd_ = -1;        // fluid: the descriptor of the connection the HELLO came in on

@@ -12,9 +12,9 @@
 namespace cosim {
 
 struct ShapeSequence {
-  std::vector<double> time;                 // [s]
-  std::vector<std::vector<double>> x, y;    // [frame][node] [m]
-  std::vector<double> payload_position;     // [m], empty when absent
+  std::vector<double> time;               // [s]
+  std::vector<std::vector<double>> x, y;  // [frame][node] [m]
+  std::vector<double> payload_position;   // [m], empty when absent
   std::size_t frames() const { return time.size(); }
   std::size_t nodes() const { return x.empty() ? 0 : x.front().size(); }
 };

@@ -13,7 +13,7 @@
 //              columns of earlier time steps
 #pragma once
 
-#include "cosim/state_archive.hpp"
+#include "cosim/common/state_archive.hpp"
 
 #include <Eigen/Dense>
 

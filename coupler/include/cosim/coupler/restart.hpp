@@ -19,8 +19,8 @@
 // arithmetic after it would not be the one it interrupted.
 #pragma once
 
-#include "cosim/interface_state.hpp"
-#include "cosim/state_archive.hpp"
+#include "cosim/common/state_archive.hpp"
+#include "cosim/coupler/interface_state.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -53,7 +53,7 @@ std::string case_hash(const nlohmann::json& case_document);
 std::string checkpoints_dir(const std::string& run_dir);
 std::string checkpoint_dir(const std::string& run_dir, long step);
 std::string checkpoint_part(const std::string& dir, const std::string& role);  // DIR/ROLE.state
-std::string checkpoint_manifest(const std::string& dir);                      // DIR/manifest.json
+std::string checkpoint_manifest(const std::string& dir);                       // DIR/manifest.json
 
 struct CheckpointInfo {
   std::string dir;

@@ -28,15 +28,15 @@
 // time_window, coupling_records; the messages in interface_messages.hpp.
 #pragma once
 
-#include "cosim/adapters.hpp"
-#include "cosim/coupling_settings.hpp"
-#include "cosim/interface_messages.hpp"
-#include "cosim/participant.hpp"
-#include "cosim/progress.hpp"
-#include "cosim/recorder.hpp"
-#include "cosim/restart.hpp"
-#include "cosim/run_settings.hpp"
-#include "cosim/state_archive.hpp"
+#include "cosim/common/recorder.hpp"
+#include "cosim/common/run_settings.hpp"
+#include "cosim/common/state_archive.hpp"
+#include "cosim/coupler/adapters.hpp"
+#include "cosim/coupler/coupling_settings.hpp"
+#include "cosim/coupler/interface_messages.hpp"
+#include "cosim/coupler/participant.hpp"
+#include "cosim/coupler/progress.hpp"
+#include "cosim/coupler/restart.hpp"
 
 namespace cosim {
 
@@ -48,7 +48,7 @@ struct SchemeSummary {
   double wall_coupling = 0.0;  // [s] sending, receiving, waiting for the peer
 };
 
-// Restart checkpoints (cosim/restart.hpp, docs/restart.md): where to write
+// Restart checkpoints (cosim/coupler/restart.hpp, docs/restart.md): where to write
 // them (run.checkpoint_every_s > 0), and the part a restarted run continues from.
 struct RestartPlan {
   std::string run_dir;

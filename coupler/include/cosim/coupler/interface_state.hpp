@@ -8,8 +8,8 @@ namespace cosim {
 // The structure's side of the interface at one instant: the canopy nodes from
 // apex to skirt in the meridian half-plane (r, y), and the payload.
 struct InterfaceState {
-  std::vector<double> x, y;  // node positions: radial r [m], axial y [m]
-  std::vector<double> u, v;  // node velocities: radial [m/s], axial [m/s]
+  std::vector<double> x, y;       // node positions: radial r [m], axial y [m]
+  std::vector<double> u, v;       // node velocities: radial [m/s], axial [m/s]
   double payload_position = 0.0;  // payload axial position [m]
   double payload_velocity = 0.0;  // payload axial velocity [m/s]
   double payload_force = 0.0;     // line tension at the payload, the load-cell reading [N]

@@ -3,9 +3,9 @@
 // advances its own physics.
 #pragma once
 
-#include "cosim/interface_state.hpp"
-#include "cosim/recorder.hpp"
-#include "cosim/state_archive.hpp"
+#include "cosim/common/recorder.hpp"
+#include "cosim/common/state_archive.hpp"
+#include "cosim/coupler/interface_state.hpp"
 
 #include <map>
 #include <string>

@@ -1,0 +1,50 @@
+// The case file's "coupling" section.
+#pragma once
+
+#include "cosim/common/air_settings.hpp"
+#include "cosim/common/config.hpp"
+#include "cosim/coupler/acceleration.hpp"
+
+#include <string>
+
+namespace cosim {
+
+// coupling.implicit: sub-iterations within each time step.
+struct ImplicitSettings {
+  int max_iterations = 50;            // coupling.implicit.max_iterations
+  int min_iterations = 1;             // coupling.implicit.min_iterations
+  double relative_tolerance = 1e-6;   // coupling.implicit.relative_tolerance [-]: |r| <= tol |x~|
+  double absolute_tolerance = 1e-8;   // coupling.implicit.absolute_tolerance_pa [Pa]: RMS of r
+  bool stop_at_max = true;            // coupling.implicit.on_max_iterations: "stop" | "warn"
+  int extrapolation_order = 0;        // coupling.implicit.extrapolation_order: first iterate of a step,
+                                      // 0 = the last step's loads, 1 = linear from the last two
+  AccelerationSettings acceleration;  // coupling.implicit.acceleration.{type, relaxation, reuse_steps, filter_epsilon}
+};
+
+// coupling.added_mass: added-mass stabilisation of the explicit scheme.
+struct AddedMassSettings {
+  bool enabled = false;
+  double mass_per_area = 0.0;  // [kg/m^2], given or from a disk: 8 rho a / (3 pi), rho the case's air
+};
+
+struct CouplingSettings {
+  std::string scheme = "explicit";  // coupling.scheme: "explicit" (serial staggered) or "implicit"
+  std::string transport = "ipc";    // coupling.transport: "ipc" or "tcp"
+  std::string endpoint = "auto";    // coupling.endpoint: "auto" or a ZeroMQ endpoint
+  std::string host = "127.0.0.1";   // coupling.host: address the fluid binds for tcp "auto"
+  double timeout = 60.0;            // coupling.timeout_s [s]: longest wait for one message
+  double handshake_timeout = 30.0;  // coupling.handshake_timeout_s [s]
+  double spin_wait = 0.0;           // coupling.spin_wait_s [s]: poll before blocking on a receive
+  bool curve = true;                // coupling.curve: over tcp, authenticate and encrypt with CURVE
+  ImplicitSettings implicit;
+  AddedMassSettings added_mass;
+
+  // Range of timeout_s and handshake_timeout_s [s].
+  static constexpr double kMinTimeout = 1e-3, kMaxTimeout = 86400.0;
+
+  // `air` gives the added-mass disk its density (coupling.added_mass.density_kg_per_m3
+  // is that density's deprecated alias).
+  static CouplingSettings parse(const Config& coupling, ParticipantAir& air);
+};
+
+}  // namespace cosim
