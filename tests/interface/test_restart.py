@@ -5,7 +5,8 @@ The coupled C-9 drop (fluid and structure, implicit IQN-ILS coupling) run to
 fluid) killed with SIGKILL at t = 0.2 s, restarted: every dataset and
 attribute of both HDF5 files is bit for bit the uninterrupted run's, and
 scripts/summarize reads the restarted run as one; so is the explicitly coupled
-C-9 free fall, killed and restarted. On the stub oscillator: a torn checkpoint is skipped
+C-9 free fall, killed and restarted, and the C-9 on the second-order time scheme
+(its level n-1 in the fluid's state). On the stub oscillator: a torn checkpoint is skipped
 for the complete one before it, a finished run is extended with --t-end, and
 a checkpoint of another case, protocol version or build, and --set of any key
 but run.t_end_s, are refused naming what differs.
@@ -183,6 +184,14 @@ class RestartC9(unittest.TestCase):
 
     def test_fluid_killed_and_restarted_is_bit_identical(self):
         self.kill_and_restart("fluid")
+
+
+class RestartC9Bdf2(RestartC9):
+    """The same with the second-order time scheme, whose state holds a second time level (u, v, volumes,
+    swept volumes and fluxes of level n-1, and its step): the structure killed, restarted, bit for bit."""
+
+    SETS = RestartC9.SETS + ["--set", "fluid.time_scheme=bdf2", "--set", "fluid.pressure.nonorthogonal_correction=true"]
+    test_fluid_killed_and_restarted_is_bit_identical = None  # one victim serves: the fluid's state is what differs
 
 
 class RestartExplicitStructure(unittest.TestCase):
