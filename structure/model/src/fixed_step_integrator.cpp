@@ -87,10 +87,7 @@ struct FixedStepIntegrator::Impl {
     if (ctx) SUNContext_Free(&ctx);
   }
 
-  void check(int flag, const char* call) const {
-    if (flag < 0)
-      throw IntegratorError(std::string(call) + " failed: " + flag_name(flag) + call_rhs.reason(), flag_name(flag));
-  }
+  void check(int flag, const char* call) const { call_rhs.check(flag, call, flag_name); }
 
   static int rhs(realtype t, N_Vector yv, N_Vector ydot, void* user) {
     return static_cast<Impl*>(user)->call_rhs(t, N_VGetArrayPointer(yv), N_VGetArrayPointer(ydot));

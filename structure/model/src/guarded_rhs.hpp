@@ -21,6 +21,12 @@ class GuardedRhs {
   void clear();
   // Why the last integration failed: ": the model raised: ..." or SUNDIALS's message.
   std::string reason() const;
+  // Throws IntegratorError when a SUNDIALS call failed (flag < 0), naming the
+  // call, the flag (`flag_name`: the solver's Get*ReturnFlagName) and reason().
+  template <class FlagName>
+  void check(int flag, const char* call, FlagName flag_name) const {
+    if (flag < 0) throw IntegratorError(std::string(call) + " failed: " + flag_name(flag) + reason(), flag_name(flag));
+  }
   // A SUNDIALS error handler (ARKErrHandlerFn, CVErrHandlerFn); user: this.
   static void error_handler(int code, const char* module, const char* function, char* msg, void* user);
 
