@@ -69,7 +69,9 @@ def wait_for_rows(path, rows=1, timeout=20.0):
             with h5py.File(path, "r", locking=False) as f:
                 if "time" in f and len(f["time"]) >= rows:
                     return
-        except (OSError, KeyError):
+        except (OSError, KeyError, RuntimeError):
+            # Read while the writer is between flushes (no SWMR): the metadata on disk can be half-written,
+            # which h5py reports as OSError or RuntimeError ("addr overflow"). Try again.
             pass
         time.sleep(0.02)
     raise AssertionError("%s shows no %d records within %g s" % (path, rows, timeout))
