@@ -15,6 +15,7 @@ add_library(cosim_coupler
   src/convergence_measure.cpp
   src/extrapolation.cpp
   src/added_mass_correction.cpp
+  src/load_interpolation.cpp
   src/acceleration/constant_relaxation.cpp
   src/acceleration/aitken.cpp
   src/acceleration/iqn_ils.cpp

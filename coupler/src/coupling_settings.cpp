@@ -63,6 +63,7 @@ ImplicitSettings parse_implicit(const Config& c) {
   s.absolute_tolerance = c.real_or("absolute_tolerance_pa", s.absolute_tolerance, Bounds::non_negative());
   s.stop_at_max = c.string_or("on_max_iterations", "stop", {"stop", "warn"}) == "stop";
   s.extrapolation_order = static_cast<int>(c.integer_or("extrapolation_order", s.extrapolation_order, 0, 1));
+  s.linear_loads = c.string_or("load_interpolation", "constant", {"constant", "linear"}) == "linear";
   Config a = c.optional_section("acceleration");
   s.acceleration.type = a.string_or("type", s.acceleration.type, {"constant", "aitken", "iqn-ils"});
   s.acceleration.relaxation = a.real_or("relaxation", s.acceleration.relaxation, {0.0, 2.0, true, false});

@@ -22,6 +22,7 @@
 #include "coupling_records.hpp"
 #include "coupling_strategy.hpp"
 #include "interface_checks.hpp"
+#include "load_interpolation.hpp"
 #include "wall_clock.hpp"
 
 #include <cmath>
@@ -63,6 +64,8 @@ SchemeSummary run_structure_side(const SchemeContext& c, StructureAdapter& solve
   check_state(state, 0, n);
   AddedMassCorrection correction(c.coupling.added_mass, n);
   correction.install(solver);
+  LoadInterpolation interpolation(c.coupling);
+  interpolation.check(solver);
   TimeWindow w;
   w.t = c.run.t_start;
   Checkpoints checkpoints(c);
@@ -77,6 +80,7 @@ SchemeSummary run_structure_side(const SchemeContext& c, StructureAdapter& solve
     a.field("iterations", summary.iterations);
     archive_interface_state(a, "state", state);
     correction.archive(a);
+    interpolation.archive(a);
   };
   StateArchive* resume = c.restart ? c.restart->resume : nullptr;
   if (resume) {
@@ -101,6 +105,7 @@ SchemeSummary run_structure_side(const SchemeContext& c, StructureAdapter& solve
     // Close the window: its last STATE stands.
     if (w.open && scheme->closes_window(m)) {
       correction.window_closed(state, trial, w.dt);
+      interpolation.window_closed();
       state = trial;
       const long iterations = w.iteration + 1;
       summary.iterations += iterations;
@@ -140,7 +145,7 @@ SchemeSummary run_structure_side(const SchemeContext& c, StructureAdapter& solve
 
     // Iterate.
     solver_clock.start();
-    trial = solver.advance(correction.corrected(loads_from_message(m).dp), w.t, w.dt);
+    trial = solver.advance(interpolation.window_loads(correction.corrected(loads_from_message(m).dp)), w.t, w.dt);
     solver_clock.stop();
     check_state(trial, w.step + 1, n);
     Message reply = state_message(w.step + 1, w.t + w.dt, w.dt, trial);

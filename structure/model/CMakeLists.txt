@@ -33,7 +33,8 @@ if(COSIM_BUILD_TESTS)
     tests/test_parameters.cpp
     tests/test_added_mass.cpp
     tests/test_cvode_integrator.cpp
-    tests/test_fixed_step_integrator.cpp)
+    tests/test_fixed_step_integrator.cpp
+    tests/test_pressure_ramp.cpp)
   target_link_libraries(structure_model_tests PRIVATE cosim_structure_model GTest::gtest_main)
   gtest_discover_tests(structure_model_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -78,6 +78,10 @@ class MsdAdapter : public StructureAdapter {
 
   InterfaceState initial_state() override { return state(); }
 
+  // The model's right-hand side takes the pressure at its time t: a ramp over
+  // the window is integrated as any other time-dependent force.
+  bool can_interpolate_loads() const override { return true; }
+
   InterfaceState advance(const InterfaceLoads& loads, double t, double dt) override {
     if (std::abs(t - t_) > 1e-9 * std::max(1.0, std::abs(t))) {
       std::ostringstream o;
@@ -86,7 +90,10 @@ class MsdAdapter : public StructureAdapter {
       throw std::runtime_error(o.str());
     }
     try {
-      model_.set_pressure(loads.dp);
+      if (loads.dp_start.empty())
+        model_.set_pressure(loads.dp);
+      else
+        model_.set_pressure_ramp(t, dt, loads.dp_start, loads.dp);
     } catch (const std::invalid_argument& e) {
       throw std::runtime_error(std::string("structure: bad loads at step ") + std::to_string(step_) + ": " + e.what());
     }

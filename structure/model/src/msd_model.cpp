@@ -89,14 +89,33 @@ double MsdModel::total_mass_per_radial() const {
   return m;
 }
 
-void MsdModel::set_pressure(const std::vector<double>& dp) {
+void MsdModel::check_pressure(const std::vector<double>& dp) const {
   if (static_cast<int>(dp.size()) != n_)
     throw std::invalid_argument("pressure has " + std::to_string(dp.size()) + " values, the canopy has " +
                                 std::to_string(n_) + " nodes");
   for (std::size_t i = 0; i < dp.size(); ++i)
     if (!std::isfinite(dp[i]))
       throw std::invalid_argument("pressure at canopy node " + std::to_string(i) + " is not finite");
+}
+
+void MsdModel::set_pressure(const std::vector<double>& dp) {
+  check_pressure(dp);
   dp_ = dp;
+  ramp_start_.clear(), ramp_rate_.clear();
+}
+
+void MsdModel::set_pressure_ramp(double t0, double dt, const std::vector<double>& dp_start,
+                                 const std::vector<double>& dp_end) {
+  check_pressure(dp_start);
+  check_pressure(dp_end);
+  if (!(dt > 0.0) || !std::isfinite(dt) || !std::isfinite(t0))
+    throw std::invalid_argument("pressure ramp: needs a finite start time and a window dt > 0");
+  dp_ = dp_end;
+  ramp_start_ = dp_start;
+  ramp_rate_.resize(n_);
+  for (int k = 0; k < n_; ++k) ramp_rate_[k] = (dp_end[k] - dp_start[k]) / dt;
+  ramp_t0_ = t0;
+  dp_at_t_.resize(n_);
 }
 
 std::vector<double> MsdModel::state_from_shape(const std::vector<double>& x, const std::vector<double>& y,
@@ -138,7 +157,7 @@ std::vector<double> MsdModel::absolute_tolerances() const {
   return a;
 }
 
-void MsdModel::evaluate(const double* y) {
+void MsdModel::evaluate(const double* y, const std::vector<double>& dp) {
   const int P = nodes_ - 1;  // payload node
   for (int k = 0; k < nodes_; ++k) {
     const int o = offset_[k];
@@ -187,7 +206,7 @@ void MsdModel::evaluate(const double* y) {
     if (k > 0) {  // at the apex R = 0: no chord, no pressure force
       const double trib = 0.5 * (len_[k - 1] + (k < n_ - 1 ? len_[k] : 0.0));  // current radial length
       if (!mass_per_area_.empty()) added_mass_[k] = mass_per_area_[k] * trib * 2.0 * px_[k] * std::sin(kPi / p_.gores);
-      const CalaLoad load = cala_load_per_length(dp_[k], px_[k], w_[k], nx, ny, p_.gores, p_.fabric_stiffness, psi_[k]);
+      const CalaLoad load = cala_load_per_length(dp[k], px_[k], w_[k], nx, ny, p_.gores, p_.fabric_stiffness, psi_[k]);
       fx_[k] += trib * load.fr;
       fy_[k] += trib * load.fy;
       if (power) power_.pressure += trib * (load.fr * vx_[k] + load.fy * vy_[k]);
@@ -225,8 +244,14 @@ void MsdModel::set_interface_added_mass(const std::vector<double>& mass_per_area
   mass_per_area_ = mass_per_area;
 }
 
-void MsdModel::rhs(double /*t*/, const double* y, double* ydot) {
-  evaluate(y);
+void MsdModel::rhs(double t, const double* y, double* ydot) {
+  if (ramp_start_.empty()) return rates(y, dp_, ydot);
+  for (int k = 0; k < n_; ++k) dp_at_t_[k] = ramp_start_[k] + (t - ramp_t0_) * ramp_rate_[k];
+  rates(y, dp_at_t_, ydot);
+}
+
+void MsdModel::rates(const double* y, const std::vector<double>& dp, double* ydot) {
+  evaluate(y, dp);
   for (int k = 0; k < nodes_; ++k) {
     const int o = offset_[k];
     // A held node keeps its velocity: zero for a fixed support, the tow velocity when towed.
@@ -252,7 +277,7 @@ void MsdModel::rhs(double /*t*/, const double* y, double* ydot) {
 MsdDiagnostics MsdModel::diagnose(const double* y) {
   std::vector<double> ydot(state_size_);
   power_wanted_ = true;
-  rhs(0.0, y, ydot.data());
+  rates(y, dp_, ydot.data());
   power_wanted_ = false;
   const int P = nodes_ - 1;
   const double N = p_.gores;

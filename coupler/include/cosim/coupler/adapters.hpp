@@ -41,8 +41,12 @@ class StructureAdapter : public Checkpointable {
   // HDF5 file (structure.h5), valid until finish().
   virtual void start(Recorder& recorder) = 0;
   virtual InterfaceState initial_state() = 0;
-  // Advances t -> t + dt with the loads held constant over the step.
+  // Advances t -> t + dt with the loads held constant over the step, or, when
+  // loads.dp_start is given, linear in time from dp_start at t to dp at t + dt
+  // (interface_state.hpp); only an adapter that says can_interpolate_loads()
+  // is given dp_start.
   virtual InterfaceState advance(const InterfaceLoads& loads, double t, double dt) = 0;
+  virtual bool can_interpolate_loads() const { return false; }
   // Appends this adapter's own series for the step just taken.
   virtual void record(long step, double t) = 0;
   virtual ProgressValues progress() const { return {}; }

@@ -19,6 +19,11 @@ struct ImplicitSettings {
   int extrapolation_order = 0;        // coupling.implicit.extrapolation_order: first iterate of a step,
                                       // 0 = the last step's loads, 1 = linear from the last two
   AccelerationSettings acceleration;  // coupling.implicit.acceleration.{type, relaxation, reuse_steps, filter_epsilon}
+  // coupling.implicit.load_interpolation: the loads the structure sees within
+  // a window, "constant" (the iterate's loads at t_n+1 over the whole window)
+  // or "linear" (from the last window's converged loads at t_n to the iterate's
+  // at t_n+1: trapezoidal in time, docs/coupling.md).
+  bool linear_loads = false;
 };
 
 // coupling.added_mass: added-mass stabilisation of the explicit scheme.

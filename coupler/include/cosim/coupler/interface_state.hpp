@@ -18,8 +18,13 @@ struct InterfaceState {
 
 // The fluid's side: pressure difference at the structure's canopy nodes,
 // lower (concave, inside) surface minus upper surface [Pa].
+// Over a coupling window [t, t + dt] the structure holds dp (the loads at
+// t + dt) constant, or, when dp_start is given (the loads at t, the last
+// window's converged ones; coupling.implicit.load_interpolation "linear"),
+// sees dp_start + (s - t)/dt (dp - dp_start) at time s.
 struct InterfaceLoads {
   std::vector<double> dp;
+  std::vector<double> dp_start = {};  // empty: dp held over the window
 };
 
 }  // namespace cosim

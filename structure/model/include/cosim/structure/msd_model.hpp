@@ -70,11 +70,16 @@ class MsdModel : public OdeSystem {
   // Pressure difference lower minus upper at the canopy nodes [Pa], held until
   // changed. Throws std::invalid_argument for a wrong size or a non-finite value.
   void set_pressure(const std::vector<double>& dp);
+  // The pressure over the window [t0, t0 + dt], linear in time from dp_start at
+  // t0 to dp_end at t0 + dt (the trapezoidal coupling, docs/coupling.md): rhs(t)
+  // evaluates it at its t. pressure() and diagnose() are then dp_end's. Same
+  // checks as set_pressure, and dt > 0.
+  void set_pressure_ramp(double t0, double dt, const std::vector<double>& dp_start, const std::vector<double>& dp_end);
   // The bulge angles of the last evaluation start the next Newton solve; a
   // checkpoint keeps them so that a repeated step evaluates bit for bit alike.
   const std::vector<double>& bulge_angle_memory() const { return psi_; }
   void restore_bulge_angle_memory(const std::vector<double>& psi) { psi_ = psi; }
-  const std::vector<double>& pressure() const { return dp_; }
+  const std::vector<double>& pressure() const { return dp_; }  // held, or the ramp's end
   // Added-mass stabilisation (docs/coupling.md): mu [kg/m^2] of fluid at each
   // canopy node moves with it along its normal n; over the node's gore band,
   // of area chord x tributary length per radial, it adds the mass c = mu A n n^T,
@@ -88,7 +93,7 @@ class MsdModel : public OdeSystem {
                                        double payload_y) const;
   std::vector<double> initial_state() const;
   std::vector<double> absolute_tolerances() const;
-  MsdDiagnostics diagnose(const double* y);
+  MsdDiagnostics diagnose(const double* y);  // at pressure()
 
   const MsdParameters& parameters() const { return p_; }
   int canopy_nodes() const { return n_; }
@@ -105,12 +110,18 @@ class MsdModel : public OdeSystem {
   bool planar(int node) const { return node != 0 && node != nodes_ - 1; }
 
  private:
-  void evaluate(const double* y);  // fills the work arrays below from state y
+  void evaluate(const double* y, const std::vector<double>& dp);  // fills the work arrays below from state y
+  void check_pressure(const std::vector<double>& dp) const;
+  void rates(const double* y, const std::vector<double>& dp, double* ydot);  // ydot at state y, pressure dp
 
   MsdParameters p_;
   int n_, nl_, nodes_, state_size_, payload_offset_;
   std::vector<int> offset_;
   std::vector<double> mass_, cn_, s0_, w_, dp_;
+  // The pressure ramp of set_pressure_ramp (dp_ its end): start values, rate
+  // (dp_ - start)/dt, start time; empty: dp_ held.
+  std::vector<double> ramp_start_, ramp_rate_, dp_at_t_;
+  double ramp_t0_ = 0.0;
   std::vector<Segment> seg_;
   // work arrays of the last evaluation
   std::vector<double> px_, py_, vx_, vy_, fx_, fy_, len_, ex_, ey_, ten_, psi_, hoop_;

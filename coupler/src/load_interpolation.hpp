@@ -1,0 +1,44 @@
+// The loads' time profile within a window (coupling.implicit.load_interpolation;
+// docs/coupling.md, "Loads within a window").
+//
+// The implicit scheme's iterate is the fluid's loads at t_n+1. Held over the
+// whole window they are a backward-Euler quadrature of the load's impulse,
+// first order in dt whatever the solvers' orders. "linear" gives the structure
+// dp(t) = dp_n + (t - t_n)/dt (dp_n+1 - dp_n) instead: dp_n the loads of the
+// last window's converged (last) iterate, fixed during this window's
+// iterations; the trapezoidal rule, second order. The first window has no
+// dp_n and holds its loads.
+#pragma once
+
+#include "cosim/common/state_archive.hpp"
+#include "cosim/coupler/adapters.hpp"
+#include "cosim/coupler/coupling_settings.hpp"
+#include "cosim/coupler/interface_state.hpp"
+
+#include <vector>
+
+namespace cosim {
+
+class LoadInterpolation {
+ public:
+  // Linear only with coupling.scheme "implicit" (explicit loads are at t_n).
+  explicit LoadInterpolation(const CouplingSettings& settings);
+  bool linear() const { return linear_; }
+  // Throws CouplingError when linear and the structure cannot follow a load linear in time.
+  void check(const StructureAdapter& solver) const;
+  // The loads of this iterate (the loads at t_n+1), with the window's start
+  // loads when linear; remembers them as the window's possible last iterate.
+  InterfaceLoads window_loads(InterfaceLoads at_end);
+  // The window has converged: its last iterate's loads start the next window.
+  void window_closed();
+  // Restart: the start loads of the next window (linear only: a constant run's
+  // checkpoint is as before).
+  void archive(StateArchive& a);
+
+ private:
+  bool linear_;
+  std::vector<double> start_;  // loads at the open window's start t_n [Pa]; empty before the first window closes
+  std::vector<double> last_;   // loads of the window's last iterate [Pa]
+};
+
+}  // namespace cosim
