@@ -194,6 +194,17 @@ class RestartC9Bdf2(RestartC9):
     test_fluid_killed_and_restarted_is_bit_identical = None  # one victim serves: the fluid's state is what differs
 
 
+class RestartC9LinearLoads(RestartC9):
+    """The same with the loads linear in time over each window: the next window's start loads (the engine's
+    load_interpolation/) are part of the checkpoint. At CFL 2, where the case runs stably with them."""
+
+    SETS = RestartC9.SETS + ["--set", "coupling.implicit.load_interpolation=linear", "--set", "fluid.cfl=2"]
+    test_fluid_killed_and_restarted_is_bit_identical = None  # the structure side holds the start loads
+
+    def test_structure_killed_and_restarted_is_bit_identical(self):
+        self.kill_and_restart("structure")
+
+
 class RestartExplicitStructure(unittest.TestCase):
     """The C-9 structure in free fall, explicit coupling: CVODE restarts at each checkpoint, in both runs."""
 
