@@ -7,7 +7,9 @@
 // dp(t) = dp_n + (t - t_n)/dt (dp_n+1 - dp_n) instead: dp_n the loads of the
 // last window's converged (last) iterate, fixed during this window's
 // iterations; the trapezoidal rule, second order. The first window has no
-// dp_n and holds its loads.
+// dp_n and holds its loads. Against a fluid's added mass mu per area the
+// converged steps are stable only for mu <= 3 m (m the structure's mass per
+// area; docs/coupling.md, "Stability"): not for a parachute's cloth.
 #pragma once
 
 #include "cosim/common/state_archive.hpp"

@@ -67,3 +67,11 @@ TEST(CouplingSettings, SpinWaitIsBetweenZeroAndOneSecond) {
   EXPECT_EQ(error_path(R"({"spin_wait_s": 2})"), "coupling.spin_wait_s");
   EXPECT_EQ(error_path(R"({"spin_wait_s": -0.1})"), "coupling.spin_wait_s");
 }
+
+TEST(CouplingSettings, LoadInterpolationIsConstantOrLinear) {
+  EXPECT_FALSE(parse(R"({"scheme": "implicit"})").implicit.linear_loads);
+  EXPECT_FALSE(parse(R"({"implicit": {"load_interpolation": "constant"}})").implicit.linear_loads);
+  EXPECT_TRUE(parse(R"({"implicit": {"load_interpolation": "linear"}})").implicit.linear_loads);
+  EXPECT_EQ(error_path(R"({"implicit": {"load_interpolation": "quadratic"}})"), "coupling.implicit.load_interpolation");
+  EXPECT_EQ(error_path(R"({"implicit": {"load_interpolation": 1}})"), "coupling.implicit.load_interpolation");
+}
