@@ -13,6 +13,8 @@ foreach(suite oscillator swap faults strong_coupling structure c9_drop air desig
     TIMEOUT 300 LABELS interface)
 endforeach()
 set_tests_properties(interface.c9_drop interface.design_cases PROPERTIES TIMEOUT 900)
+# the C-9 restart variants (Euler, BDF2, linear loads), three runs each: about 4 minutes on 2 busy cores
+set_tests_properties(interface.restart PROPERTIES TIMEOUT 600)
 # cosim sweep (coupler/launcher/sweep.hpp), kept apart from the list above.
 add_test(NAME interface.sweep COMMAND ${COSIM_PYTHON} -m unittest -v test_sweep
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/interface)
