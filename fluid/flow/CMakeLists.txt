@@ -30,6 +30,7 @@ if(COSIM_BUILD_TESTS)
     tests/test_manufactured.cpp
     tests/test_implicit_momentum.cpp
     tests/test_stokes_plate.cpp
+    tests/test_womersley.cpp
     tests/test_porous_wall.cpp
     tests/test_threads.cpp)
   target_link_libraries(flow_tests PRIVATE cosim_flow cosim_grid GTest::gtest_main)
