@@ -39,3 +39,8 @@ add_test(NAME cluster.slurm_sweep
 set_tests_properties(cluster.slurm_sweep PROPERTIES
   ENVIRONMENT "COSIM_BIN=${CMAKE_BINARY_DIR}/bin;PYTHONDONTWRITEBYTECODE=1"
   TIMEOUT 180 LABELS cluster)
+
+# The analysis scripts on made-up run directories whose answers are known (seconds).
+add_test(NAME scripts.compare_runs COMMAND ${COSIM_PYTHON} -m unittest -v test_compare_runs
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
+set_tests_properties(scripts.compare_runs PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120)
