@@ -84,6 +84,16 @@ class CompareRuns(unittest.TestCase):
         self.assertAlmostEqual(a["std_n"], 2.0, delta=0.01)  # 220 + 4 t at 0.5 s apart
         self.assertAlmostEqual(a["largest_force_n"], force_a(np.arange(3001) * 1e-3).max())
         self.assertEqual(self.result["pooled"]["count"], 6)
+        # Matched across the runs: the three peaks, once in each run; B's heights differ from A's by
+        # at most its difference there (1e-9 exp(8 t) N, 1.3 N at 2.63 s).
+        groups = self.result["matched_peaks"]
+        self.assertEqual([g["runs"] for g in groups], [2, 2, 2])
+        np.testing.assert_allclose([g["time_s"] for g in groups], [1.625, 2.125, 2.625], atol=6e-3)
+        for g in groups:
+            self.assertLess(g["max_n"] - g["min_n"], START * math.exp(RATE * (g["time_s"] + 0.01)))
+            self.assertLess(g["time_spread_s"], 1e-2)
+        largest = self.result["largest_force_over_runs"]
+        self.assertAlmostEqual(largest["min_n"], a["largest_force_n"], delta=1.5)
         self.assertIn("breathing peaks (after 1.2 s, above 180 N)", self.out)
 
     def test_threshold_selects_peaks(self):
