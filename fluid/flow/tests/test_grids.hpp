@@ -22,4 +22,15 @@ inline StructuredGrid rectangle(int ni, int nj, double x0, double x1, double y0,
   return g;
 }
 
+// Advances a solver over `duration` in `steps` equal steps, each after set_boundary(t) has
+// set the boundary values for its end t (exact solutions with time-dependent boundaries).
+template <class Solver, class SetBoundary>
+void advance_equal_steps(Solver& s, double duration, int steps, SetBoundary set_boundary) {
+  const double dt = duration / steps, t0 = s.time();
+  for (int n = 1; n <= steps; ++n) {
+    set_boundary(t0 + n * dt);
+    s.advance(dt);
+  }
+}
+
 }  // namespace cosim::flow::testing

@@ -47,11 +47,7 @@ Result oscillating_plate(TimeScheme scheme, int steps) {
   std::vector<double> u0(m.cells()), v0(m.cells(), 0.0);
   for (int c = 0; c < m.cells(); ++c) u0[c] = exact(m.yc[c], 0.0);
   s.initialise(u0, v0);
-  const double period = 2 * M_PI / kOmega, dt = period / steps;
-  for (int n = 1; n <= steps; ++n) {
-    set_boundary(n * dt);
-    s.advance(dt);
-  }
+  testing::advance_equal_steps(s, 2 * M_PI / kOmega, steps, set_boundary);
   Result r;
   r.u = s.u();
   double vol = 0;

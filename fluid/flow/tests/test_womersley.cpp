@@ -100,11 +100,7 @@ double womersley(TimeScheme scheme, int steps) {
   std::vector<double> u0(m.cells(), 0.0), v0(m.cells());
   for (int c = 0; c < m.cells(); ++c) v0[c] = exact(m.xc[c], 0.0);
   s.initialise(u0, v0);
-  const double period = 2 * M_PI / kOmega, dt = period / steps;
-  for (int n = 1; n <= steps; ++n) {
-    set_ends(n * dt);
-    s.advance(dt);
-  }
+  testing::advance_equal_steps(s, 2 * M_PI / kOmega, steps, set_ends);
   double error = 0, vol = 0;
   for (int c = 0; c < m.cells(); ++c) {
     if (std::abs(m.yc[c] - 0.5 * L) > 0.5 * kRadius) continue;
