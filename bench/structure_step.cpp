@@ -81,21 +81,22 @@ struct Result {
 // The implicit coupling's pattern; iterations = 1: one advance per step (the reference).
 Result run(const MsdParameters& p, int steps, double dt, int iterations) {
   MsdModel model(p);
-  auto integ = make_integrator(model, 0.0, model.initial_state());
+  MsdOdeSystem system(model);
+  auto integ = make_integrator(system, 0.0, model.initial_state());
   std::vector<double> dp(p.canopy_nodes), previous(p.canopy_nodes, 0.0);
   Result r;
   r.us.reserve(steps * iterations);
   for (int i = 0; i < steps; ++i) {
     const double t = i * dt;
     load(t + dt, p.canopy_nodes, dp);
-    const std::vector<double> y0 = integ->state_vector(), psi0 = model.bulge_angle_memory();
+    const std::vector<double> y0 = integ->state_vector(), psi0 = system.warm.psi;
     for (int it = 0; it < iterations; ++it) {
       auto c0 = Clock::now();
       integ->reinit(t, y0);
-      model.restore_bulge_angle_memory(psi0);
+      system.warm.psi = psi0;
       model.set_pressure(it + 1 < iterations ? previous : dp);
       integ->advance_to(t + dt, i);
-      r.end = model.diagnose(integ->state());
+      r.end = model.diagnose(integ->state(), system.warm);
       r.us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - c0).count());
     }
     previous = dp;
@@ -121,7 +122,8 @@ int main(int argc, char** argv) {
     model.set_pressure(dp);
     const int reps = 20000;
     auto r0 = Clock::now();
-    for (int i = 0; i < reps; ++i) model.rhs(0.0, y0.data(), f.data());
+    BulgeAngleWarmStart warm = model.cold_start();
+    for (int i = 0; i < reps; ++i) model.rhs(0.0, y0.data(), f.data(), warm);
     std::printf(
         "structure_step: C-9 MSD, %d ODEs, dt = %.0e s, %d coupling steps (t = 0 .. %.2f s), "
         "2 coupling iterations per step; one RHS evaluation %.2f us\n",

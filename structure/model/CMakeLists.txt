@@ -32,6 +32,7 @@ if(COSIM_BUILD_TESTS)
     tests/test_tolerance_convergence.cpp
     tests/test_parameters.cpp
     tests/test_added_mass.cpp
+    tests/test_warm_start.cpp
     tests/test_cvode_integrator.cpp
     tests/test_fixed_step_integrator.cpp)
   target_link_libraries(structure_model_tests PRIVATE cosim_structure_model GTest::gtest_main)

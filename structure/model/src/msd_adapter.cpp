@@ -15,8 +15,8 @@ namespace {
 
 class MsdAdapter : public StructureAdapter {
  public:
-  MsdAdapter(const MsdParameters& p, const RunSettings& run) : model_(p), t_(run.t_start) {
-    integrator_ = make_integrator(model_, t_, model_.initial_state());
+  MsdAdapter(const MsdParameters& p, const RunSettings& run) : model_(p), system_(model_), t_(run.t_start) {
+    integrator_ = make_integrator(system_, t_, model_.initial_state());
     diagnose();
   }
 
@@ -143,8 +143,8 @@ class MsdAdapter : public StructureAdapter {
   // array) that cannot be saved, so a checkpoint restarts the integrator at the
   // saved state: the first attempt of a step and every repetition then start
   // alike, and a repeated step is bit-identical to the first. The DIRK is a
-  // one-step method: its whole state is y (and the bulge angles' warm start),
-  // and it starts every window afresh anyway.
+  // one-step method: its whole state is y (and the bulge angles' warm start,
+  // which the checkpoint keeps with it), and it starts every window afresh anyway.
   bool can_add_interface_mass() const override { return true; }
   void set_interface_added_mass(const std::vector<double>& mass_per_area) override {
     model_.set_interface_added_mass(mass_per_area);
@@ -152,22 +152,15 @@ class MsdAdapter : public StructureAdapter {
 
   bool can_checkpoint() const override { return true; }
   void save_checkpoint() override {
-    checkpoint_ = {t_, step_, integrator_->state_vector(), model_.bulge_angle_memory()};
+    checkpoint_ = resume_point();
     integrator_->reinit(t_, checkpoint_.y);
     windows_restart_cvode_ = true;
   }
-  void restore_checkpoint() override {
-    t_ = checkpoint_.t;
-    step_ = checkpoint_.step;
-    integrator_->reinit(t_, checkpoint_.y);
-    model_.restore_bulge_angle_memory(checkpoint_.psi);
-    diagnose();
-    model_.restore_bulge_angle_memory(checkpoint_.psi);  // diagnose() evaluated the model
-  }
+  void restore_checkpoint() override { resume(checkpoint_); }
 
-  // Restart. The state between windows is CVODE's y at t, the bulge-angle
-  // memory before and after the last diagnose() (which starts its Newton
-  // solve from it), the held pressure, and the run's counts and peak. CVODE's
+  // Restart. The state between windows is the resume point (CVODE's y at t
+  // and the two warm starts, below), the held pressure, and the run's counts
+  // and peak. CVODE's
   // history (order, step, Nordsieck array) cannot be saved: it must start
   // afresh from y at the checkpoint's window in the uninterrupted run as in
   // the restarted one. With implicit coupling every window does
@@ -179,27 +172,25 @@ class MsdAdapter : public StructureAdapter {
   void archive_state(StateArchive& a) override {
     if (a.saving() && !windows_restart_cvode_) integrator_->reinit(t_, integrator_->state_vector());
     auto s = a.scope("msd");
-    std::vector<double> y = a.saving() ? integrator_->state_vector() : std::vector<double>();
-    std::vector<double> psi = model_.bulge_angle_memory(), dp = model_.pressure();
+    ResumePoint r = a.saving() ? resume_point() : ResumePoint();
+    std::vector<double> dp = model_.pressure();
     IntegratorStats c = a.saving() ? integrator_->stats() : IntegratorStats();
-    a.field("t_s", t_);
-    a.field("step", step_);
-    a.field("y", y);
-    a.field("psi_rad", psi);
-    a.field("psi_before_diagnose_rad", psi_before_diagnose_);
+    a.field("t_s", r.t);
+    a.field("step", r.step);
+    a.field("y", r.y);
+    a.field("warm_start_psi_rad", r.warm.psi);
+    a.field("diagnosed_from_psi_rad", r.diagnosed_from.psi);
     a.field("dp_pa", dp);
     a.field("peak_force_n", peak_force_);
     a.field("peak_time_s", peak_time_);
-    a.field("cvode_steps", c.steps), a.field("cvode_rhs_evals", c.rhs_evals), a.field("cvode_jac_evals", c.jac_evals);
-    a.field("cvode_newton_iters", c.newton_iters), a.field("cvode_newton_fails", c.newton_fails);
-    a.field("cvode_error_test_fails", c.error_test_fails), a.field("cvode_jac_rhs_evals", c.jac_rhs_evals);
+    a.field("integrator_steps", c.steps), a.field("integrator_rhs_evals", c.rhs_evals);
+    a.field("integrator_jac_evals", c.jac_evals), a.field("integrator_newton_iters", c.newton_iters);
+    a.field("integrator_newton_fails", c.newton_fails), a.field("integrator_error_test_fails", c.error_test_fails);
+    a.field("integrator_jac_rhs_evals", c.jac_rhs_evals);
     if (a.saving()) return;
-    integrator_->reinit(t_, y);
-    integrator_->continue_counts(c);
     if (!dp.empty()) model_.set_pressure(dp);
-    model_.restore_bulge_angle_memory(psi_before_diagnose_);
-    diagnose();  // d_ as the uninterrupted run had it
-    model_.restore_bulge_angle_memory(psi);
+    resume(r);  // d_ as the uninterrupted run had it
+    integrator_->continue_counts(c);
   }
 
   void finish() override {
@@ -216,10 +207,13 @@ class MsdAdapter : public StructureAdapter {
   }
 
  private:
+  // d_ at the integrator's state. Its evaluation starts from the integrator's
+  // warm start and leaves its roots there: the next step's first evaluation
+  // begins from them.
   void diagnose() {
     const auto y = integrator_->state_vector();
-    psi_before_diagnose_ = model_.bulge_angle_memory();
-    d_ = model_.diagnose(y.data());
+    diagnosed_from_ = system_.warm;
+    d_ = model_.diagnose(y.data(), system_.warm);
     for (double v : d_.psi)
       if (!std::isfinite(v))
         throw std::runtime_error("structure: non-finite bulge angle at step " + std::to_string(step_));
@@ -243,20 +237,36 @@ class MsdAdapter : public StructureAdapter {
         pf, energy, power, steps;
   };
 
-  struct Checkpoint {
+  // Where a repeated step (the checkpoint) or a restart (archive_state) goes
+  // on from: the integrator's state y at t, the bulge angles' warm start the
+  // next step's first evaluation begins from, and the one the evaluation of
+  // d_ began from. The model keeps no memory (msd_model.hpp): with these the
+  // step evaluates bit for bit as the first attempt or the uninterrupted run.
+  struct ResumePoint {
     double t = 0;
     long step = 0;
-    std::vector<double> y, psi;
+    std::vector<double> y;
+    BulgeAngleWarmStart warm, diagnosed_from;
   };
+  ResumePoint resume_point() const { return {t_, step_, integrator_->state_vector(), system_.warm, diagnosed_from_}; }
+  void resume(const ResumePoint& r) {
+    t_ = r.t;
+    step_ = r.step;
+    integrator_->reinit(t_, r.y);
+    system_.warm = r.diagnosed_from;
+    diagnose();
+    system_.warm = r.warm;
+  }
 
   MsdModel model_;
+  MsdOdeSystem system_;  // the integrator's f(t, y): the model with the bulge angles' warm start
   std::unique_ptr<OdeIntegrator> integrator_;
-  Checkpoint checkpoint_;
+  ResumePoint checkpoint_;
   MsdDiagnostics d_;
   double t_;
   long step_ = 0;
   double peak_force_ = 0.0, peak_time_ = 0.0;  // of the load cell, over the run so far
-  std::vector<double> psi_before_diagnose_;    // the bulge-angle memory the last diagnose() started from
+  BulgeAngleWarmStart diagnosed_from_;         // the warm start the last diagnose() began from
   // Each window starts CVODE afresh (implicit coupling's save_checkpoint()):
   // y at a window start is the whole integrator state, and a checkpoint exact.
   bool windows_restart_cvode_ = false;

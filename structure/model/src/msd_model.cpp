@@ -76,7 +76,6 @@ MsdModel::MsdModel(const MsdParameters& parameters)
   dp_.assign(n_, 0.0);
   for (auto* v : {&px_, &py_, &vx_, &vy_, &fx_, &fy_}) v->assign(nodes_, 0.0);
   for (auto* v : {&len_, &ex_, &ey_, &ten_}) v->assign(nodes_ - 1, 0.0);
-  psi_.assign(n_, -1.0);
   nx_.assign(n_, 0.0);
   ny_.assign(n_, 1.0);
   added_mass_.assign(n_, 0.0);
@@ -138,7 +137,11 @@ std::vector<double> MsdModel::absolute_tolerances() const {
   return a;
 }
 
-void MsdModel::evaluate(const double* y) {
+void MsdModel::evaluate(const double* y, BulgeAngleWarmStart& warm) {
+  if (static_cast<int>(warm.psi.size()) != n_)
+    throw std::invalid_argument("bulge-angle warm start has " + std::to_string(warm.psi.size()) +
+                                " values, the canopy has " + std::to_string(n_) + " nodes");
+  std::vector<double>& psi = warm.psi;
   const int P = nodes_ - 1;  // payload node
   for (int k = 0; k < nodes_; ++k) {
     const int o = offset_[k];
@@ -187,12 +190,12 @@ void MsdModel::evaluate(const double* y) {
     if (k > 0) {  // at the apex R = 0: no chord, no pressure force
       const double trib = 0.5 * (len_[k - 1] + (k < n_ - 1 ? len_[k] : 0.0));  // current radial length
       if (!mass_per_area_.empty()) added_mass_[k] = mass_per_area_[k] * trib * 2.0 * px_[k] * std::sin(kPi / p_.gores);
-      const CalaLoad load = cala_load_per_length(dp_[k], px_[k], w_[k], nx, ny, p_.gores, p_.fabric_stiffness, psi_[k]);
+      const CalaLoad load = cala_load_per_length(dp_[k], px_[k], w_[k], nx, ny, p_.gores, p_.fabric_stiffness, psi[k]);
       fx_[k] += trib * load.fr;
       fy_[k] += trib * load.fy;
       if (power) power_.pressure += trib * (load.fr * vx_[k] + load.fy * vy_[k]);
       pressure_axial_ += trib * load.fy;
-      psi_[k] = load.bulge.psi;
+      psi[k] = load.bulge.psi;
       hoop_[k] = load.bulge.tension;
     }
     const Force2 d = normal_damping_force(vx_[k], vy_[k], vp, nx, ny, cn_[k]);
@@ -225,8 +228,8 @@ void MsdModel::set_interface_added_mass(const std::vector<double>& mass_per_area
   mass_per_area_ = mass_per_area;
 }
 
-void MsdModel::rhs(double /*t*/, const double* y, double* ydot) {
-  evaluate(y);
+void MsdModel::rhs(double /*t*/, const double* y, double* ydot, BulgeAngleWarmStart& warm) {
+  evaluate(y, warm);
   for (int k = 0; k < nodes_; ++k) {
     const int o = offset_[k];
     // A held node keeps its velocity: zero for a fixed support, the tow velocity when towed.
@@ -249,10 +252,10 @@ void MsdModel::rhs(double /*t*/, const double* y, double* ydot) {
   }
 }
 
-MsdDiagnostics MsdModel::diagnose(const double* y) {
+MsdDiagnostics MsdModel::diagnose(const double* y, BulgeAngleWarmStart& warm) {
   std::vector<double> ydot(state_size_);
   power_wanted_ = true;
-  rhs(0.0, y, ydot.data());
+  rhs(0.0, y, ydot.data(), warm);
   power_wanted_ = false;
   const int P = nodes_ - 1;
   const double N = p_.gores;
@@ -264,7 +267,7 @@ MsdDiagnostics MsdModel::diagnose(const double* y) {
   d.segment_tension = ten_;
   d.segment_length = len_;
   d.psi.assign(n_, 0.0);
-  for (int k = 1; k < n_; ++k) d.psi[k] = std::max(psi_[k], 0.0);
+  for (int k = 1; k < n_; ++k) d.psi[k] = std::max(warm.psi[k], 0.0);
   d.hoop_tension = hoop_;
   d.payload_position = py_[P];
   d.payload_velocity = vy_[P];
@@ -319,10 +322,11 @@ FixedStepSettings fixed_step_settings(const MsdModel& model) {
   return s;
 }
 
-std::unique_ptr<OdeIntegrator> make_integrator(MsdModel& model, double t0, const std::vector<double>& y0) {
+std::unique_ptr<OdeIntegrator> make_integrator(MsdOdeSystem& system, double t0, const std::vector<double>& y0) {
+  const MsdModel& model = system.model();
   if (model.parameters().integrator.method == IntegratorSettings::Method::cvode)
-    return std::make_unique<CvodeIntegrator>(model, t0, y0, cvode_settings(model));
-  return std::make_unique<FixedStepIntegrator>(model, t0, y0, fixed_step_settings(model));
+    return std::make_unique<CvodeIntegrator>(system, t0, y0, cvode_settings(model));
+  return std::make_unique<FixedStepIntegrator>(system, t0, y0, fixed_step_settings(model));
 }
 
 }  // namespace cosim::structure

@@ -18,9 +18,10 @@ TEST(InterfaceAddedMass, AccelerationSolvesTheAugmentedMassMatrix) {
   for (int k = 0; k < model.canopy_nodes(); ++k) dp[k] = 20.0 + 5.0 * k;
   model.set_pressure(dp);
   std::vector<double> plain(y.size()), augmented(y.size());
-  model.rhs(0.0, y.data(), plain.data());
+  BulgeAngleWarmStart warm = model.cold_start();
+  model.rhs(0.0, y.data(), plain.data(), warm);
   model.set_interface_added_mass(std::vector<double>(model.canopy_nodes(), 1.8));
-  model.rhs(0.0, y.data(), augmented.data());
+  model.rhs(0.0, y.data(), augmented.data(), warm);
   const auto& c = model.interface_added_mass();
   const auto& m = model.node_mass();
   const int n = model.canopy_nodes();

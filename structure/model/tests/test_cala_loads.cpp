@@ -85,7 +85,8 @@ double axial_resultant_error(int canopy_nodes, double stiffness, bool wavy, doub
   const double dp = 25.0;
   model.set_pressure(std::vector<double>(canopy_nodes, dp));
   const auto y = model.state_from_shape(s.x, s.y, s.payload_y);
-  const MsdDiagnostics d = model.diagnose(y.data());
+  BulgeAngleWarmStart warm = model.cold_start();
+  const MsdDiagnostics d = model.diagnose(y.data(), warm);
   const double Rs = s.x[canopy_nodes - 1];
   const double exact = dp * p.gores * Rs * Rs * std::sin(kPi / p.gores);
   if (psi_max) {

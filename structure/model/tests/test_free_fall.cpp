@@ -24,14 +24,15 @@ TEST(FreeFall, EveryNodeAcceleratesAtG) {
   std::vector<double> x = shape.x, y = shape.y;
   for (std::size_t k = 0; k < x.size(); ++k) x[k] *= 0.999, y[k] = shape.payload_y + 0.999 * (y[k] - shape.payload_y);
   const auto y0 = model.state_from_shape(x, y, shape.payload_y);
-  CvodeIntegrator integ(model, 0.0, y0, cvode_settings(model));
+  MsdOdeSystem system(model);
+  CvodeIntegrator integ(system, 0.0, y0, cvode_settings(model));
   const double g = p.gravity;
   double worst_v = 0.0, worst_a = 0.0, worst_y = 0.0;
   for (int i = 1; i <= 100; ++i) {
     const double t = i * 5e-3;
     integ.advance_to(t, i);
     auto y = integ.state_vector();
-    const MsdDiagnostics d = model.diagnose(y.data());
+    const MsdDiagnostics d = model.diagnose(y.data(), system.warm);
     for (std::size_t j = 0; j < d.segment_length.size(); ++j)
       ASSERT_LT(d.segment_length[j], model.segments()[j].rest_length) << "segment " << j;
     for (std::size_t k = 0; k < d.v.size(); ++k) {
@@ -66,14 +67,15 @@ TEST(FreeFall, InitialVelocityMovesEveryNode) {
   for (std::size_t k = 0; k < x.size(); ++k) x[k] *= 0.999, y[k] = shape.payload_y + 0.999 * (y[k] - shape.payload_y);
   std::vector<double> start = model.state_from_shape(x, y, shape.payload_y);
   for (int k = 0; k < model.nodes(); ++k) start[model.offset(k) + (model.planar(k) ? 3 : 1)] = p.initial_velocity;
-  CvodeIntegrator integ(model, 0.0, start, cvode_settings(model));
+  MsdOdeSystem system(model);
+  CvodeIntegrator integ(system, 0.0, start, cvode_settings(model));
   const double g = p.gravity, v0 = p.initial_velocity;
   double worst_v = 0.0, worst_y = 0.0;
   for (int i = 1; i <= 50; ++i) {
     const double t = i * 2e-3;
     integ.advance_to(t, i);
     auto s = integ.state_vector();
-    const MsdDiagnostics d = model.diagnose(s.data());
+    const MsdDiagnostics d = model.diagnose(s.data(), system.warm);
     for (std::size_t k = 0; k < d.v.size(); ++k)
       worst_v = std::max({worst_v, std::abs(d.v[k] - (v0 - g * t)), std::abs(d.u[k])});
     worst_y = std::max(worst_y, std::abs(d.payload_position - (shape.payload_y + v0 * t - 0.5 * g * t * t)));
@@ -92,14 +94,15 @@ TEST(Towed, PayloadMovesAtTheTowVelocity) {
   MsdModel model(p);
   std::vector<double> dp(model.canopy_nodes(), 60.0);  // an inflating pressure pulls the lines taut
   model.set_pressure(dp);
-  CvodeIntegrator integ(model, 0.0, model.initial_state(), cvode_settings(model));
+  MsdOdeSystem system(model);
+  CvodeIntegrator integ(system, 0.0, model.initial_state(), cvode_settings(model));
   const double y_payload0 = model.initial_state()[model.payload_offset()];
   double peak = 0.0;
   for (int i = 1; i <= 40; ++i) {
     const double t = i * 2.5e-3;
     integ.advance_to(t, i);
     auto s = integ.state_vector();
-    const MsdDiagnostics d = model.diagnose(s.data());
+    const MsdDiagnostics d = model.diagnose(s.data(), system.warm);
     ASSERT_EQ(d.payload_velocity, -15.0) << "at t = " << t;
     ASSERT_EQ(d.payload_acceleration, 0.0);
     ASSERT_NEAR(d.payload_position, y_payload0 - 15.0 * t, 1e-9 * 15.0 * t + 1e-12);

@@ -25,10 +25,11 @@ TEST(Statics, ChainHangingFromApexSettlesToStaticEquilibrium) {
   p.integrator.position_tolerance = 1e-12;
   p.integrator.velocity_tolerance = 1e-10;
   MsdModel model(p);
-  CvodeIntegrator integ(model, 0.0, model.initial_state(), cvode_settings(model));
+  MsdOdeSystem system(model);
+  CvodeIntegrator integ(system, 0.0, model.initial_state(), cvode_settings(model));
   integ.advance_to(2.0, 1);
   auto y = integ.state_vector();
-  const MsdDiagnostics d = model.diagnose(y.data());
+  const MsdDiagnostics d = model.diagnose(y.data(), system.warm);
   const auto& m = model.node_mass();
   const double N = p.gores, g = p.gravity;
   const double weight = N * model.total_mass_per_radial() * g;
@@ -61,10 +62,11 @@ TEST(Energy, ConservedWithoutDampingDragOrPressure) {
   p.integrator.position_tolerance = 1e-11;
   p.integrator.velocity_tolerance = 1e-9;
   MsdModel model(p);
-  CvodeIntegrator integ(model, 0.0, model.initial_state(), cvode_settings(model));
+  MsdOdeSystem system(model);
+  CvodeIntegrator integ(system, 0.0, model.initial_state(), cvode_settings(model));
   auto energy = [&](double* kinetic, double* hoop_ratio) {
     auto y = integ.state_vector();
-    const MsdDiagnostics d = model.diagnose(y.data());
+    const MsdDiagnostics d = model.diagnose(y.data(), system.warm);
     *kinetic = d.kinetic_energy;
     // The hoop fabric's elastic pull (c > w) is not part of this energy: check it stays off.
     *hoop_ratio = 0.0;
@@ -103,15 +105,16 @@ TEST(Energy, PowerBudgetClosesOnEveryForce) {
     std::vector<double> dp(model.canopy_nodes());
     for (int k = 0; k < model.canopy_nodes(); ++k) dp[k] = 80.0 * std::cos(0.1 * k);
     model.set_pressure(dp);
-    CvodeIntegrator integ(model, 0.0, model.initial_state(), cvode_settings(model));
+    MsdOdeSystem system(model);
+    CvodeIntegrator integ(system, 0.0, model.initial_state(), cvode_settings(model));
     integ.advance_to(0.02, 1);  // a moving, stretched, bulged state
     std::vector<double> y = integ.state_vector(), ydot(y.size()), yp(y), ym(y);
-    model.rhs(0.02, y.data(), ydot.data());
-    const MsdDiagnostics d = model.diagnose(y.data());
+    model.rhs(0.02, y.data(), ydot.data(), system.warm);
+    const MsdDiagnostics d = model.diagnose(y.data(), system.warm);
     const double eps = 1e-7;
     for (std::size_t i = 0; i < y.size(); ++i) yp[i] += eps * ydot[i], ym[i] -= eps * ydot[i];
     auto energy = [&](std::vector<double>& s) {
-      const MsdDiagnostics e = model.diagnose(s.data());
+      const MsdDiagnostics e = model.diagnose(s.data(), system.warm);
       return e.kinetic_energy + e.elastic_energy + e.gravity_energy;
     };
     const double rate = (energy(yp) - energy(ym)) / (2 * eps);

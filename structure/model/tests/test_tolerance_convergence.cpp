@@ -58,7 +58,8 @@ std::vector<double> run_axis_chain(double rtol, LS solver) {
     shift += 1.5 * weight_below[j] / model.segments()[j].stiffness;  // extra stretch of segment j
     y[model.offset(j + 1) + (model.planar(j + 1) ? 1 : 0)] = ypos[j + 1] - shift;
   }
-  CvodeIntegrator integ(model, 0.0, y, cvode_settings(model));
+  MsdOdeSystem system(model);
+  CvodeIntegrator integ(system, 0.0, y, cvode_settings(model));
   for (int i = 1; i <= 500; ++i) integ.advance_to(i * 1e-4, i);
   return integ.state_vector();
 }
@@ -67,7 +68,8 @@ std::vector<double> run_axis_chain(double rtol, LS solver) {
 std::vector<double> run_c9_pulse(double rtol, LS solver) {
   const MsdParameters p = with_tolerance(c9::c9_parameters(), rtol, solver);
   MsdModel model(p);
-  CvodeIntegrator integ(model, 0.0, model.initial_state(), cvode_settings(model));
+  MsdOdeSystem system(model);
+  CvodeIntegrator integ(system, 0.0, model.initial_state(), cvode_settings(model));
   std::vector<double> dp(p.canopy_nodes);
   for (int i = 0; i < 200; ++i) {
     for (int k = 0; k < p.canopy_nodes; ++k)

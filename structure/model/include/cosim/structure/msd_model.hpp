@@ -54,26 +54,36 @@ struct MsdDiagnostics {
   MsdPower power;
 };
 
-class MsdModel : public OdeSystem {
+// The Newton start of the bulge-angle solve at each canopy node
+// (solve_bulge_angle, bulge_angle.hpp): the roots of the evaluation before,
+// negative for none. An evaluation reads it and leaves its own roots in it.
+// The model keeps none of its own, so that f(t, y, warm start) depends on its
+// arguments only; whoever evaluates owns it and decides which evaluation's
+// roots start the next (MsdOdeSystem below, carried through the integrator's
+// calls and the adapter's diagnostics). The roots converge to 1e-12
+// (bulge_angle.cpp), so another start moves f in its last bits only; a
+// repeated or restarted step is bit-identical only from the same start.
+struct BulgeAngleWarmStart {
+  std::vector<double> psi;  // per canopy node [rad] (apex unused)
+};
+
+class MsdModel {
  public:
   explicit MsdModel(const MsdParameters& parameters);
 
-  // OdeSystem
-  int size() const override { return state_size_; }
-  void rhs(double t, const double* y, double* ydot) override;
-  int upper_bandwidth() const override { return 7; }
-  int lower_bandwidth() const override { return 7; }
-  std::vector<int> out_of_band_columns() const override { return {payload_offset_ + 1}; }
-  std::vector<double> warm_start() const override { return psi_; }
-  void restore_warm_start(const std::vector<double>& psi) override { psi_ = psi; }
+  // The ODE y' = f(t, y) of the layout above, with the bulge angles' Newton
+  // start `warm` (in: the start, out: this evaluation's roots).
+  int size() const { return state_size_; }
+  void rhs(double t, const double* y, double* ydot, BulgeAngleWarmStart& warm);
+  int upper_bandwidth() const { return 7; }
+  int lower_bandwidth() const { return 7; }
+  std::vector<int> out_of_band_columns() const { return {payload_offset_ + 1}; }
+  // No start: each node's Newton solve begins from the small-angle estimate.
+  BulgeAngleWarmStart cold_start() const { return {std::vector<double>(n_, -1.0)}; }
 
   // Pressure difference lower minus upper at the canopy nodes [Pa], held until
   // changed. Throws std::invalid_argument for a wrong size or a non-finite value.
   void set_pressure(const std::vector<double>& dp);
-  // The bulge angles of the last evaluation start the next Newton solve; a
-  // checkpoint keeps them so that a repeated step evaluates bit for bit alike.
-  const std::vector<double>& bulge_angle_memory() const { return psi_; }
-  void restore_bulge_angle_memory(const std::vector<double>& psi) { psi_ = psi; }
   const std::vector<double>& pressure() const { return dp_; }
   // Added-mass stabilisation (docs/coupling.md): mu [kg/m^2] of fluid at each
   // canopy node moves with it along its normal n; over the node's gore band,
@@ -88,7 +98,8 @@ class MsdModel : public OdeSystem {
                                        double payload_y) const;
   std::vector<double> initial_state() const;
   std::vector<double> absolute_tolerances() const;
-  MsdDiagnostics diagnose(const double* y);
+  // Everything about state y: one evaluation of f(0, y), from and into `warm` as rhs().
+  MsdDiagnostics diagnose(const double* y, BulgeAngleWarmStart& warm);
 
   const MsdParameters& parameters() const { return p_; }
   int canopy_nodes() const { return n_; }
@@ -105,15 +116,15 @@ class MsdModel : public OdeSystem {
   bool planar(int node) const { return node != 0 && node != nodes_ - 1; }
 
  private:
-  void evaluate(const double* y);  // fills the work arrays below from state y
+  void evaluate(const double* y, BulgeAngleWarmStart& warm);  // fills the work arrays below from state y
 
   MsdParameters p_;
   int n_, nl_, nodes_, state_size_, payload_offset_;
   std::vector<int> offset_;
   std::vector<double> mass_, cn_, s0_, w_, dp_;
   std::vector<Segment> seg_;
-  // work arrays of the last evaluation
-  std::vector<double> px_, py_, vx_, vy_, fx_, fy_, len_, ex_, ey_, ten_, psi_, hoop_;
+  // work arrays of the last evaluation, each overwritten by the next
+  std::vector<double> px_, py_, vx_, vy_, fx_, fy_, len_, ex_, ey_, ten_, hoop_;
   std::vector<double> mass_per_area_;         // interface added mass per unit area, canopy nodes [kg/m^2]
   std::vector<double> nx_, ny_, added_mass_;  // canopy node normals and added masses of the last evaluation
   double pressure_axial_ = 0.0;
@@ -121,10 +132,34 @@ class MsdModel : public OdeSystem {
   bool power_wanted_ = false;  // evaluate() sums power_ only for diagnose()
 };
 
+// The model as the integrators' y' = f(t, y): the RHS wrapper that owns the
+// bulge angles' warm start and carries it from each call to the next (the
+// integrator's stage evaluations, and the caller's diagnose(y, warm) in
+// between). Its warm_start()/restore_warm_start() let the DIRK's difference
+// Jacobian leave it as it found it (fixed_step_integrator.cpp); CVODE's
+// Jacobian evaluations move it like any other call.
+class MsdOdeSystem : public OdeSystem {
+ public:
+  explicit MsdOdeSystem(MsdModel& model) : warm(model.cold_start()), model_(model) {}
+  BulgeAngleWarmStart warm;  // the start of the next evaluation
+
+  int size() const override { return model_.size(); }
+  void rhs(double t, const double* y, double* ydot) override { model_.rhs(t, y, ydot, warm); }
+  int upper_bandwidth() const override { return model_.upper_bandwidth(); }
+  int lower_bandwidth() const override { return model_.lower_bandwidth(); }
+  std::vector<int> out_of_band_columns() const override { return model_.out_of_band_columns(); }
+  std::vector<double> warm_start() const override { return warm.psi; }
+  void restore_warm_start(const std::vector<double>& psi) override { warm.psi = psi; }
+  MsdModel& model() { return model_; }
+
+ private:
+  MsdModel& model_;
+};
+
 // The model's integrator settings in CVODE and DIRK form (tolerances per component).
 CvodeSettings cvode_settings(const MsdModel& model);
 FixedStepSettings fixed_step_settings(const MsdModel& model);
-// The integrator the parameters choose (integrator.method), started at (t0, y0).
-std::unique_ptr<OdeIntegrator> make_integrator(MsdModel& model, double t0, const std::vector<double>& y0);
+// The integrator the parameters choose (integrator.method) on `system`, started at (t0, y0).
+std::unique_ptr<OdeIntegrator> make_integrator(MsdOdeSystem& system, double t0, const std::vector<double>& y0);
 
 }  // namespace cosim::structure

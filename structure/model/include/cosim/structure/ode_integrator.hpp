@@ -23,9 +23,10 @@ class OdeSystem {
   virtual int upper_bandwidth() const { return size() - 1; }
   virtual int lower_bandwidth() const { return size() - 1; }
   virtual std::vector<int> out_of_band_columns() const { return {}; }
-  // An RHS that keeps a warm start between calls (the bulge angles' Newton
-  // start of the MSD model) hands it out and takes it back, so that the
-  // perturbed evaluations of a difference Jacobian leave it as they found it.
+  // An RHS wrapper that carries a warm start from call to call (MsdOdeSystem:
+  // the bulge angles' Newton start, msd_model.hpp) hands it out and takes it
+  // back, so that the perturbed evaluations of a difference Jacobian can leave
+  // it as they found it.
   virtual std::vector<double> warm_start() const { return {}; }
   virtual void restore_warm_start(const std::vector<double>&) {}
 };
