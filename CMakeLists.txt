@@ -21,6 +21,7 @@ find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial sunlinsoldense sunlin
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(CLI11 2.1 REQUIRED CONFIG)  # header-only: the programs' command lines
 # LAPACKE (Debian liblapacke-dev) ships no CMake package: its header and library.
 find_path(LAPACKE_INCLUDE_DIR lapacke.h)
 find_library(LAPACKE_LIBRARY lapacke)

@@ -2,7 +2,7 @@
 # the air (the "air" section, the standard atmosphere), the HDF5 recorder,
 # run settings, logging, canopy-shape geometry and the interface mapping
 # (Lagrange interpolation along arc length, used by the grid, the fluid and a stub),
-# the thread count of the compute kernels (OpenMP).
+# the thread count of the compute kernels (OpenMP), the programs' command lines (CLI11).
 add_library(cosim_common
   src/config.cpp
   src/key_spellings.cpp
@@ -17,9 +17,10 @@ add_library(cosim_common
   src/mapping.cpp
   src/interrupt.cpp
   src/state_archive.cpp
-  src/threads.cpp)
+  src/threads.cpp
+  src/command_line.cpp)
 target_include_directories(cosim_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(cosim_common PUBLIC nlohmann_json::nlohmann_json hdf5::hdf5 Eigen3::Eigen
+target_link_libraries(cosim_common PUBLIC nlohmann_json::nlohmann_json hdf5::hdf5 Eigen3::Eigen CLI11::CLI11
                                     PRIVATE OpenMP::OpenMP_CXX)
 
 if(COSIM_BUILD_TESTS)

@@ -4,7 +4,8 @@ find_program(COSIM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT COSIM_PYTHON)
   message(FATAL_ERROR "/usr/bin/python3 not found: run scripts/setup")
 endif()
-foreach(suite oscillator swap faults strong_coupling structure c9_drop air design_cases robustness restart)
+foreach(suite oscillator swap faults strong_coupling structure c9_drop air design_cases robustness restart
+              command_line)
   add_test(NAME interface.${suite}
            COMMAND ${COSIM_PYTHON} -m unittest -v test_${suite}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/interface)

@@ -9,10 +9,12 @@
 //   cosim sweep --collect DIR
 //
 // --set overrides any value of the case file by its JSON path (fluid.cfl=0.4);
-// the result is validated like the file and kept as DIR/case.json.
+// the result is validated like the file and kept as DIR/case.json. The
+// command line is CLI11's (cosim --help, cosim run --help, ...).
 // Exit status: 0 done, 1 a participant failed, 2 bad usage or case file,
 // 130 interrupted. A sweep (sweep.hpp) runs `cosim run` at each point of a
 // parameter study, N at a time; exit 1 when a point failed.
+#include "cosim/common/command_line.hpp"
 #include "cosim/common/interrupt.hpp"
 #include "launcher.hpp"
 #include "run_directory.hpp"
@@ -29,87 +31,41 @@ using namespace cosim::launcher;
 
 namespace {
 
-void usage() {
-  std::cerr << "usage: cosim run CASE.json [--out DIR] [--overwrite] [--set PATH=VALUE]...\n"
-               "       cosim validate CASE.json [--set PATH=VALUE]...\n"
-               "       cosim restart RUN_DIR [--t-end T]\n"
-               "       cosim sweep SWEEP.json [--out DIR] [--jobs N]\n"
-               "       cosim sweep SWEEP.json --slurm [--out DIR] [--partition P] [--time T] [--sbatch-arg ARG]...\n"
-               "       cosim sweep --collect DIR\n"
-               "Runs (or only checks) a fluid-structure co-simulation case; see README.md.\n";
-}
+struct SweepArguments {
+  std::string sweep_file, out_dir, point, collect_dir;
+  int jobs = default_sweep_jobs();
+  bool slurm = false;
+  SlurmOptions slurm_options;
+};
 
 // cosim sweep SWEEP.json [--out DIR] [--jobs N | --slurm [--partition P] [--time T]
 //             [--sbatch-arg ARG]... | --point pNNN]
 // cosim sweep --collect DIR
 // Default DIR runs/sweeps/<sweep stem>, N half the cores.
-int sweep_main(int argc, char** argv) {
+int sweep_main(const CLI::App& app, SweepArguments a) {
   install_interrupt_handlers();
-  if (std::string(argv[2]) == "--collect") {
-    if (argc != 4) {
-      usage();
-      return 2;
-    }
+  if (!a.collect_dir.empty()) {
     try {
-      write_sweep_table(read_sweep_dir(argv[3]), argv[3]);
-      std::cout << "sweep: table " << argv[3] << "/sweep.csv\n";
+      write_sweep_table(read_sweep_dir(a.collect_dir), a.collect_dir);
+      std::cout << "sweep: table " << a.collect_dir << "/sweep.csv\n";
       return 0;
     } catch (const std::exception& e) {
       std::cerr << "cosim: " << e.what() << "\n";
       return 2;
     }
   }
-  const std::string sweep_file = argv[2];
-  std::string out_dir = "runs/sweeps/" + std::filesystem::path(sweep_file).stem().string(), point;
-  int jobs = default_sweep_jobs();
-  bool slurm = false, local_only = false;
-  SlurmOptions slurm_options;
-  for (int i = 3; i < argc; ++i) {
-    std::string arg = argv[i];
-    const bool has_value = i + 1 < argc;
-    if (arg == "--out" && has_value) {
-      out_dir = argv[++i];
-    } else if (arg == "--jobs" && has_value) {
-      std::string n = argv[++i];
-      if (n.empty() || n.size() > 6 || n.find_first_not_of("0123456789") != std::string::npos || std::stoi(n) < 1) {
-        std::cerr << "cosim: --jobs takes a positive integer, not '" << n << "'\n";
-        return 2;
-      }
-      jobs = std::stoi(n);
-      local_only = true;
-    } else if (arg == "--point" && has_value) {
-      point = argv[++i];
-      local_only = true;
-    } else if (arg == "--slurm") {
-      slurm = true;
-    } else if (arg == "--partition" && has_value) {
-      slurm_options.partition = argv[++i];
-    } else if (arg == "--time" && has_value) {
-      slurm_options.time_limit = argv[++i];
-    } else if (arg == "--sbatch-arg" && has_value) {
-      slurm_options.sbatch_args.push_back(argv[++i]);
-    } else {
-      std::cerr << "cosim: unknown or incomplete argument '" << arg << "'\n";
-      usage();
-      return 2;
-    }
-  }
-  const bool slurm_keys =
-      !slurm_options.partition.empty() || !slurm_options.time_limit.empty() || !slurm_options.sbatch_args.empty();
-  if ((slurm && local_only) || (!slurm && slurm_keys)) {
-    std::cerr << "cosim: --partition, --time and --sbatch-arg go with --slurm; --jobs and --point without it\n";
-    return 2;
-  }
+  if (a.sweep_file.empty()) return bad_usage(app, "sweep: SWEEP.json is required (or --collect DIR)");
+  if (a.out_dir.empty()) a.out_dir = "runs/sweeps/" + std::filesystem::path(a.sweep_file).stem().string();
   SweepPlan plan;
   try {
-    plan = read_sweep(Config::load(sweep_file), sweep_file);
+    plan = read_sweep(Config::load(a.sweep_file), a.sweep_file);
   } catch (const std::exception& e) {
-    std::cerr << "cosim: " << sweep_file << ": " << e.what() << "\n";
+    std::cerr << "cosim: " << a.sweep_file << ": " << e.what() << "\n";
     return 2;
   }
   try {
-    if (slurm) return submit_sweep_to_slurm(plan, out_dir, slurm_options);
-    return run_sweep(plan, out_dir, point.empty() ? jobs : 1, point);
+    if (a.slurm) return submit_sweep_to_slurm(plan, a.out_dir, a.slurm_options);
+    return run_sweep(plan, a.out_dir, a.point.empty() ? a.jobs : 1, a.point);
   } catch (const std::exception& e) {
     std::cerr << "cosim: " << e.what() << "\n";
     return 2;
@@ -163,27 +119,19 @@ int check_and_launch(const Config& root, const std::string& case_file, std::stri
 // cosim restart RUN_DIR [--t-end T]: the run's own case (RUN_DIR/case.json),
 // from its latest complete checkpoint. Nothing of the case may change but its
 // end (docs/restart.md): `--set run.t_end_s=T` is --t-end, any other --set is refused.
-int restart_main(int argc, char** argv) {
-  const std::string run_dir = argv[2];
+int restart_main(const std::string& run_dir, const std::vector<std::string>& sets, const std::string& t_end) {
+  const std::string key = "run.t_end_s=";
   std::vector<std::string> overrides;
-  for (int i = 3; i < argc; ++i) {
-    std::string arg = argv[i];
-    if ((arg == "--t-end" || arg == "--set") && i + 1 < argc) {
-      std::string value = argv[++i];
-      const std::string key = "run.t_end_s=";
-      if (arg == "--set" && value.rfind(key, 0) != 0) {
-        std::cerr << "cosim: restart: --set " << value
-                  << " is refused: a restart continues the run's own case, whose only value that may change is "
-                     "its end, run.t_end_s (--t-end T)\n";
-        return 2;
-      }
-      overrides.push_back(arg == "--set" ? value : key + value);
-    } else {
-      std::cerr << "cosim: unknown or incomplete argument '" << arg << "'\n";
-      usage();
+  for (const std::string& value : sets) {
+    if (value.rfind(key, 0) != 0) {
+      std::cerr << "cosim: restart: --set " << value
+                << " is refused: a restart continues the run's own case, whose only value that may change is "
+                   "its end, run.t_end_s (--t-end T)\n";
       return 2;
     }
+    overrides.push_back(value);
   }
+  if (!t_end.empty()) overrides.push_back(key + t_end);
   install_interrupt_handlers();
   const std::string case_file = run_dir + "/case.json";
   if (!std::filesystem::is_regular_file(case_file)) {
@@ -202,35 +150,87 @@ int restart_main(int argc, char** argv) {
   }
 }
 
+// --set PATH=VALUE, once per value.
+CLI::Option* add_overrides(CLI::App* command, std::vector<std::string>& overrides) {
+  return command
+      ->add_option("--set", overrides, "override a value of the case by its JSON path (fluid.cfl=0.4), in the key's unit")
+      ->type_name("PATH=VALUE")
+      ->expected(1)
+      ->take_all()
+      ->allow_extra_args(false);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc >= 3 && std::string(argv[1]) == "sweep") return sweep_main(argc, argv);
-  if (argc >= 3 && std::string(argv[1]) == "restart") return restart_main(argc, argv);
-  if (argc < 3 || (std::string(argv[1]) != "run" && std::string(argv[1]) != "validate")) {
-    usage();
-    return 2;
-  }
-  const std::string command = argv[1], case_file = argv[2];
-  std::string out_dir;
+  CLI::App app{"Runs (or only checks) a fluid-structure co-simulation case; see README.md.\n"
+               "Exit status: 0 done, 1 a participant failed, 2 bad usage or case file, 130 interrupted.",
+               "cosim"};
+  app.require_subcommand(0, 1);
+
+  std::string case_file, out_dir;
   bool overwrite = false;
   std::vector<std::string> overrides;
-  for (int i = 3; i < argc; ++i) {
-    std::string arg = argv[i];
-    if (arg == "--out" && i + 1 < argc && command == "run") out_dir = argv[++i];
-    else if (arg == "--set" && i + 1 < argc)
-      overrides.push_back(argv[++i]);
-    else if (arg == "--overwrite" && command == "run")
-      overwrite = true;
-    else {
-      std::cerr << "cosim: unknown or incomplete argument '" << arg << "'\n";
-      usage();
-      return 2;
-    }
-  }
+  CLI::App* run = app.add_subcommand("run", "validate the case and its participants, then run it");
+  run->add_option("CASE.json", case_file, "the case file (docs/case-file.md)")->required();
+  run->add_option("--out", out_dir, "the run directory (default runs/<case>-<date>-<time>)")->type_name("DIR");
+  run->add_flag("--overwrite", overwrite, "replace the run directory if it holds a run");
+  add_overrides(run, overrides);
+  CLI::App* validate =
+      app.add_subcommand("validate", "only check the case: its own sections, then each participant's (EXE --validate)");
+  validate->add_option("CASE.json", case_file, "the case file (docs/case-file.md)")->required();
+  add_overrides(validate, overrides);
+
+  std::string run_dir, t_end;
+  CLI::App* restart = app.add_subcommand("restart", "go on from the run's latest complete checkpoint (docs/restart.md)");
+  restart->add_option("RUN_DIR", run_dir, "the directory of the run")->required();
+  restart->add_option("--t-end", t_end, "a later end of the run [s] (its run.t_end_s)")->type_name("T");
+  add_overrides(restart, overrides)->description("only run.t_end_s=T: the run's case may change only its end");
+
+  SweepArguments sw;
+  CLI::App* sweep = app.add_subcommand("sweep", "a parameter study: cosim run at each point of SWEEP.json");
+  CLI::Option* file = sweep->add_option("SWEEP.json", sw.sweep_file, "the sweep file (docs/case-file.md)");
+  CLI::Option* out = sweep->add_option("--out", sw.out_dir, "the sweep directory (default runs/sweeps/<sweep stem>)")
+                         ->type_name("DIR");
+  CLI::Option* jobs = sweep->add_option("--jobs", sw.jobs, "points run at once on this machine (default half the cores)")
+                          ->type_name("N")
+                          ->check(CLI::Range(1, 999999));
+  CLI::Option* point = sweep->add_option("--point", sw.point, "run this point only (what a Slurm task runs)")
+                           ->type_name("pNNN");
+  CLI::Option* slurm = sweep->add_flag("--slurm", sw.slurm, "submit the points not done as a Slurm job array (sbatch)");
+  CLI::Option* partition = sweep->add_option("--partition", sw.slurm_options.partition, "the Slurm partition")
+                               ->type_name("P")
+                               ->needs(slurm);
+  CLI::Option* time = sweep->add_option("--time", sw.slurm_options.time_limit, "the Slurm time limit of each task")
+                          ->type_name("HH:MM:SS")
+                          ->needs(slurm);
+  CLI::Option* sbatch = sweep->add_option("--sbatch-arg", sw.slurm_options.sbatch_args,
+                                          "one more argument to sbatch (--sbatch-arg=--mem=4G)")
+                            ->type_name("ARG")
+                            ->expected(1)
+                            ->take_all()
+                            ->allow_extra_args(false)
+                            ->needs(slurm);
+  jobs->excludes(slurm);
+  point->excludes(slurm);
+  sweep->add_option("--collect", sw.collect_dir, "only write DIR/sweep.csv from the points' summaries")
+      ->type_name("DIR")
+      ->excludes(file)
+      ->excludes(out)
+      ->excludes(jobs)
+      ->excludes(point)
+      ->excludes(slurm)
+      ->excludes(partition)
+      ->excludes(time)
+      ->excludes(sbatch);
+
+  if (const int status = parse_command_line(app, argc, argv); status >= 0) return status;
+  if (app.get_subcommands().empty()) return bad_usage(app, "a command is required: run, validate, restart or sweep");
+  if (sweep->parsed()) return sweep_main(app, sw);
+  if (restart->parsed()) return restart_main(run_dir, overrides, t_end);
   install_interrupt_handlers();
   try {
-    return check_and_launch(Config::load(case_file, overrides), case_file, out_dir, overwrite, command == "validate",
+    return check_and_launch(Config::load(case_file, overrides), case_file, out_dir, overwrite, validate->parsed(),
                             false, "", overrides.empty() ? case_file : case_file + " with --set");
   } catch (const ConfigError& e) {
     std::cerr << "cosim: " << case_file << ": " << e.what() << "\n";

@@ -1,6 +1,7 @@
 #include "cosim/coupler/participant_main.hpp"
 
 #include "checkpoints.hpp"
+#include "cosim/common/command_line.hpp"
 #include "cosim/common/interrupt.hpp"
 #include "cosim/common/log.hpp"
 #include "cosim/common/state_archive.hpp"
@@ -25,41 +26,27 @@ struct Arguments {
   bool validate = false;
 };
 
-void usage(const std::string& program) {
-  std::cerr << "usage: " << program << " --case CASE.json --endpoint ENDPOINT --out RUN_DIR [--restart CHECKPOINT_DIR]"
-            << " [--set PATH=VALUE]...\n"
-            << "       " << program << " --case CASE.json --validate [--set PATH=VALUE]...\n"
-            << "Normally started by `cosim run`, which supplies the endpoint and the run token\n"
-            << "(environment variable COSIM_RUN_TOKEN).\n";
-}
-
-bool parse_arguments(int argc, char** argv, Arguments& a) {
-  for (int i = 1; i < argc; ++i) {
-    std::string arg = argv[i];
-    auto value = [&](std::string& into) {
-      if (i + 1 >= argc) return false;
-      into = argv[++i];
-      return true;
-    };
-    if (arg == "--case") {
-      if (!value(a.case_file)) return false;
-    } else if (arg == "--endpoint") {
-      if (!value(a.endpoint)) return false;
-    } else if (arg == "--out") {
-      if (!value(a.out_dir)) return false;
-    } else if (arg == "--set") {
-      std::string o;
-      if (!value(o)) return false;
-      a.overrides.push_back(o);
-    } else if (arg == "--restart") {
-      if (!value(a.restart_dir)) return false;
-    } else if (arg == "--validate") {
-      a.validate = true;
-    } else {
-      return false;
-    }
-  }
-  return !a.case_file.empty() && (a.validate || (!a.endpoint.empty() && !a.out_dir.empty()));
+// Returns -1 to go on, else the exit status (0 after --help, 2 for bad usage).
+int parse_arguments(int argc, char** argv, const std::string& program, Arguments& a) {
+  CLI::App app{"A participant of a co-simulation. Normally started by `cosim run`, which supplies the endpoint\n"
+               "and the run token (environment variable COSIM_RUN_TOKEN).",
+               program};
+  app.add_option("--case", a.case_file, "the case file (docs/case-file.md)")->type_name("CASE.json")->required();
+  app.add_option("--endpoint", a.endpoint, "the ZeroMQ endpoint of the coupling (proto/PROTOCOL.md)")
+      ->type_name("ENDPOINT");
+  app.add_option("--out", a.out_dir, "the run directory: the records go to RUN_DIR/ROLE.h5")->type_name("RUN_DIR");
+  app.add_option("--restart", a.restart_dir, "go on from this checkpoint (docs/restart.md)")
+      ->type_name("CHECKPOINT_DIR");
+  app.add_option("--set", a.overrides, "override a value of the case by its JSON path (fluid.cfl=0.4)")
+      ->type_name("PATH=VALUE")
+      ->expected(1)
+      ->take_all()
+      ->allow_extra_args(false);
+  app.add_flag("--validate", a.validate, "only check this participant's section of the case and report its air");
+  if (const int status = parse_command_line(app, argc, argv); status >= 0) return status;
+  if (!a.validate && (a.endpoint.empty() || a.out_dir.empty()))
+    return bad_usage(app, "--endpoint and --out are required (or --validate)");
+  return -1;
 }
 
 template <class Adapter, class Factory, class Run>
@@ -68,10 +55,7 @@ int participant_main(int argc, char** argv, const std::string& program, Role rol
   const std::string role_name = to_string(role);
   log::set_prefix(role_name + ":" + program);
   Arguments args;
-  if (!parse_arguments(argc, argv, args)) {
-    usage(program);
-    return 2;
-  }
+  if (const int status = parse_arguments(argc, argv, program, args); status >= 0) return status;
   install_interrupt_handlers();
   std::unique_ptr<Adapter> solver;
   RunSettings run;

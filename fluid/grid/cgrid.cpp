@@ -6,6 +6,7 @@
 // style quality report per frame and writes grid.h5 (/grid/x, /grid/y:
 // frames x (ni+1) x (nj+1) vertices [m]). Exits 1 if any frame has a folded
 // cell, 2 on a usage or input error.
+#include "cosim/common/command_line.hpp"
 #include "cosim/common/config.hpp"
 #include "cosim/common/shape_sequence.hpp"
 #include "cosim/grid/c_grid.hpp"
@@ -18,42 +19,25 @@
 #include <string>
 #include <vector>
 
-namespace {
-
-void usage() {
-  std::fprintf(stderr,
-               "usage: cgrid SHAPES.h5 [--case CASE.json] [--set fluid.grid.KEY=VALUE ...] --out GRID.h5\n"
-               "  Grid settings come from the case file's fluid.grid section (defaults otherwise);\n"
-               "  the payload position, when the shapes file has one, moves the far field.\n");
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
   using namespace cosim;
   using namespace cosim::grid;
   std::string shapes_file, case_file, out_file;
   std::vector<std::string> overrides;
-  for (int a = 1; a < argc; ++a) {
-    const std::string arg = argv[a];
-    if ((arg == "--case" || arg == "--out" || arg == "--set") && a + 1 < argc) {
-      (arg == "--case"  ? case_file
-       : arg == "--out" ? out_file
-                        : (overrides.emplace_back(), overrides.back())) = argv[++a];
-    } else if (arg == "-h" || arg == "--help") {
-      usage();
-      return 0;
-    } else if (!arg.empty() && arg[0] != '-' && shapes_file.empty()) {
-      shapes_file = arg;
-    } else {
-      usage();
-      return 2;
-    }
-  }
-  if (shapes_file.empty() || out_file.empty()) {
-    usage();
-    return 2;
-  }
+  CLI::App app{"Builds the fluid's C-grid for every frame of a shape sequence and reports its quality.\n"
+               "Grid settings come from the case file's fluid.grid section (defaults otherwise); the payload\n"
+               "position, when the shapes file has one, moves the far field. Exit status: 0, 1 a folded cell,\n"
+               "2 bad usage or input.",
+               "cgrid"};
+  app.add_option("SHAPES.h5", shapes_file, "the shape sequence (the prescribed-shape stub's format)")->required();
+  app.add_option("--case", case_file, "the case file whose fluid.grid section sets the grid")->type_name("CASE.json");
+  app.add_option("--set", overrides, "override a grid setting (fluid.grid.KEY=VALUE), in the key's unit")
+      ->type_name("PATH=VALUE")
+      ->expected(1)
+      ->take_all()
+      ->allow_extra_args(false);
+  app.add_option("--out", out_file, "the grid file: /grid/x, /grid/y [m] per frame")->type_name("GRID.h5")->required();
+  if (const int status = parse_command_line(app, argc, argv); status >= 0) return status;
   try {
     Config root = case_file.empty() ? Config::from_json(nlohmann::json::object(), "<defaults>")
                                     : Config::load(case_file, overrides);

@@ -15,41 +15,44 @@
 // (i = 0, j = 0 at the rear pole). In the body frame the axial velocity there
 // is v - V_body; the recirculation ends where it changes sign (linear
 // interpolation between vertices of the last /fields snapshot).
+#include "cosim/common/command_line.hpp"
 #include "cosim/common/recorder.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 int main(int argc, char** argv) {
-  if (argc < 4) {
-    std::fprintf(stderr,
-                 "usage: sphere_wake FLUID_H5 BODY_SPEED_M_S DIAMETER_M [--check-cd REF TOL] [--check-ls REF TOL] "
-                 "[--check-mean-drag T0 T1 REF TOL] [--check-through-flow T0 T1 REF TOL]\n");
-    return 2;
-  }
+  std::string file;
+  double body_speed = 0.0, diameter = 0.0;
+  std::vector<double> cd_args, ls_args, drag_args, through_args;
+  CLI::App app{"Prints a sphere run's last drag coefficient and recirculation length; with --check-* exits 1\n"
+               "when a value is outside REF (1 +- REL_TOL).",
+               "sphere_wake"};
+  app.add_option("FLUID_H5", file, "the run's fluid.h5")->required();
+  app.add_option("BODY_SPEED_M_S", body_speed, "the body's speed [m/s] (it descends along -y)")->required();
+  app.add_option("DIAMETER_M", diameter, "the body's diameter D [m]")->required();
+  app.add_option("--check-cd", cd_args, "the last C_D against REF")->type_name("REF REL_TOL")->expected(2);
+  app.add_option("--check-ls", ls_args, "the recirculation length [D] against REF_D")
+      ->type_name("REF_D REL_TOL")
+      ->expected(2);
+  app.add_option("--check-mean-drag", drag_args, "the mean of /forces/drag [N] over T0 <= t <= T1 [s] against REF_N")
+      ->type_name("T0 T1 REF_N REL_TOL")
+      ->expected(4);
+  app.add_option("--check-through-flow", through_args,
+                 "the mean through-flow ratio /porosity/flow_rate / (U pi D^2 / 4) over T0 <= t <= T1 [s]")
+      ->type_name("T0 T1 REF REL_TOL")
+      ->expected(4);
+  if (const int status = cosim::parse_command_line(app, argc, argv); status >= 0) return status;
   struct Check {
     bool on = false;
     double ref = 0, tol = 0, t0 = 0, t1 = 0;
   } check_cd, check_ls, check_drag, check_through;
-  for (int a = 4; a < argc; ++a) {
-    std::string o = argv[a];
-    if (o == "--check-cd" && a + 2 < argc) check_cd = {true, std::stod(argv[a + 1]), std::stod(argv[a + 2])}, a += 2;
-    else if (o == "--check-ls" && a + 2 < argc)
-      check_ls = {true, std::stod(argv[a + 1]), std::stod(argv[a + 2])}, a += 2;
-    else if (o == "--check-mean-drag" && a + 4 < argc)
-      check_drag = {true, std::stod(argv[a + 3]), std::stod(argv[a + 4]), std::stod(argv[a + 1]),
-                    std::stod(argv[a + 2])},
-      a += 4;
-    else if (o == "--check-through-flow" && a + 4 < argc)
-      check_through = {true, std::stod(argv[a + 3]), std::stod(argv[a + 4]), std::stod(argv[a + 1]),
-                       std::stod(argv[a + 2])},
-      a += 4;
-    else {
-      std::fprintf(stderr, "sphere_wake: unknown or incomplete option %s\n", o.c_str());
-      return 2;
-    }
-  }
+  if (!cd_args.empty()) check_cd = {true, cd_args[0], cd_args[1]};
+  if (!ls_args.empty()) check_ls = {true, ls_args[0], ls_args[1]};
+  if (!drag_args.empty()) check_drag = {true, drag_args[2], drag_args[3], drag_args[0], drag_args[1]};
+  if (!through_args.empty()) check_through = {true, through_args[2], through_args[3], through_args[0], through_args[1]};
   int failed = 0;
   auto verdict = [&](const char* what, double value, const Check& c) {
     double rel = (value - c.ref) / c.ref;
@@ -58,8 +61,7 @@ int main(int argc, char** argv) {
                 100 * c.tol, ok ? "PASS" : "FAIL");
     if (!ok) ++failed;
   };
-  const std::string file = argv[1];
-  const double body_v = -std::abs(std::stod(argv[2])), diameter = std::stod(argv[3]);
+  const double body_v = -std::abs(body_speed);
   std::vector<std::size_t> dims;
   std::vector<double> cd = cosim::read_dataset(file, "/forces/drag_coefficient", dims);
   int last = -1;
