@@ -2,8 +2,11 @@
 // repeated after restore_checkpoint() gives the same state bit for bit, also
 // after another trial load between the repeats (a coupling iterate): the CVODE
 // history and the bulge angles' Newton warm start are part of the checkpoint;
-// the fixed-step methods restart every step anyway.
+// the fixed-step methods restart every step anyway. A state archived and
+// loaded into a new adapter goes on as the uninterrupted one, bit for bit: the
+// resume point (y and the two warm starts) is the whole state between windows.
 #include "cosim/common/recorder.hpp"
+#include "cosim/common/state_archive.hpp"
 #include "cosim/structure/msd_adapter.hpp"
 
 #include <gtest/gtest.h>
@@ -67,6 +70,45 @@ TEST_P(MsdAdapterRepeat, RepeatedStepIsBitIdenticalToTheFirstAttempt) {
     }
     structure->record(step, t + dt);
     t += dt;
+  }
+}
+
+// With checkpoints (implicit coupling: every window restarts the integrator)
+// and without (explicit coupling: archiving restarts CVODE at that window).
+TEST_P(MsdAdapterRepeat, ArchivedStateGoesOnAsTheUninterruptedRun) {
+  const Config config = c9_case(GetParam());
+  for (bool checkpoints : {true, false}) {
+    auto make = [&](const std::string& name, std::unique_ptr<Recorder>& recorder) {
+      ParticipantAir air(CaseAir::parse(config));
+      auto s = structure::make_msd_adapter(config.section("structure"), RunSettings::parse(config.section("run")), air);
+      recorder = std::make_unique<Recorder>(::testing::TempDir() + "msd_adapter_archive_" + GetParam() + name + ".h5", 10);
+      s->start(*recorder);
+      return s;
+    };
+    std::unique_ptr<Recorder> whole_file, resumed_file;
+    auto whole = make(checkpoints ? "_whole_cp" : "_whole", whole_file);
+    const std::size_t n = whole->initial_state().size();
+    const std::vector<double> start = whole->initial_state().x;
+    const double dt = 1e-3;
+    auto step = [&](StructureAdapter& s, int k) {
+      if (checkpoints) s.save_checkpoint();
+      return s.advance(pressure(1.0 + 0.1 * k, n), k * dt, dt);
+    };
+    for (int k = 0; k < 4; ++k) step(*whole, k);
+    StateArchive saved = StateArchive::for_saving();
+    whole->archive_state(saved);
+    const std::string file = ::testing::TempDir() + "msd_adapter_" + GetParam() + ".state";
+    saved.write(file);
+    StateArchive loaded = StateArchive::load(file);
+    auto resumed = make(checkpoints ? "_resumed_cp" : "_resumed", resumed_file);
+    resumed->archive_state(loaded);
+    for (int k = 4; k < 10; ++k) {
+      const InterfaceState a = step(*whole, k), b = step(*resumed, k);
+      EXPECT_EQ(b.x, a.x) << "step " << k << (checkpoints ? " (checkpoints)" : "");
+      EXPECT_EQ(b.v, a.v) << "step " << k;
+      EXPECT_EQ(b.payload_force, a.payload_force) << "step " << k;
+    }
+    EXPECT_NE(whole->initial_state().x, start);  // it moved: not a comparison of two resting states
   }
 }
 
