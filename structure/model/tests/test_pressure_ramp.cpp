@@ -42,7 +42,8 @@ std::vector<double> state_after_windows(double dt, bool linear) {
   MsdModel model(tight_parameters());
   const int n = model.canopy_nodes();
   std::vector<double> y = model.initial_state();
-  CvodeIntegrator integ(model, 0.0, y, cvode_settings(model));
+  MsdOdeSystem system(model);
+  CvodeIntegrator integ(system, 0.0, y, cvode_settings(model));
   const long windows = std::lround(kEnd / dt);
   for (long i = 0; i < windows; ++i) {
     const double t = i * dt;
@@ -77,11 +78,12 @@ TEST(PressureRamp, RhsFollowsTheRampInTime) {
   const std::vector<double> y = model.initial_state();
   const std::vector<double> a(n, 10.0), b(n, 50.0), mid(n, 30.0);
   std::vector<double> f_ramp(y.size()), f_held(y.size());
+  BulgeAngleWarmStart ramp_start = model.cold_start(), held_start = model.cold_start();
   model.set_pressure_ramp(1.0, 0.01, a, b);
-  model.rhs(1.005, y.data(), f_ramp.data());
+  model.rhs(1.005, y.data(), f_ramp.data(), ramp_start);
   EXPECT_EQ(model.pressure(), b);  // the ramp's end
   model.set_pressure(mid);
-  model.rhs(7.0, y.data(), f_held.data());
+  model.rhs(7.0, y.data(), f_held.data(), held_start);
   for (std::size_t i = 0; i < y.size(); ++i) EXPECT_NEAR(f_ramp[i], f_held[i], 1e-12 * (1.0 + std::abs(f_held[i])));
   EXPECT_THROW(model.set_pressure_ramp(0.0, 0.0, a, b), std::invalid_argument);
   EXPECT_THROW(model.set_pressure_ramp(0.0, 0.01, std::vector<double>(n - 1, 1.0), b), std::invalid_argument);
