@@ -321,12 +321,13 @@ class HostileMessages(unittest.TestCase):
 
     def run_peer(self, mode):
         case = {"run": {"t_end_s": 1.0, "dt_max_s": 0.01},
-                "coupling": {"timeout_s": 5.0, "handshake_timeout_s": 5.0},
+                "coupling": {"timeout_s": 30.0, "handshake_timeout_s": 30.0},
                 "fluid": {"executable": "prescribed-pressure", "law": "uniform", "dp_pa": 1.0},
                 "structure": {"executable": FAULT_PEER, "mode": mode}}
         start = time.time()
-        run = harness.run_case(self, case, timeout=30)
-        self.assertLess(time.time() - start, 5.0)
+        run = harness.run_case(self, case, timeout=90)
+        # Refused on arrival, not after a timeout (30 s): well under it even on a loaded machine.
+        self.assertLess(time.time() - start, 15.0)
         self.assertEqual(run.returncode, 1, run.stdout + run.stderr)
         return run
 
