@@ -89,6 +89,20 @@ AddedMassSettings parse_added_mass(const Config& c, ParticipantAir& air) {
   return s;
 }
 
+// coupling.spin_wait_s: a number for both sides, or one per side. Per side,
+// because polling pays on the side whose peer answers fast, and costs a core
+// the other side's threads could use (README, "The fluid on two cores").
+void parse_spin_wait(const Config& c, CouplingSettings& s) {
+  const Bounds range = Bounds::closed(0.0, 1.0);
+  if (c.has("spin_wait_s") && c.json().at("spin_wait_s").is_object()) {
+    const Config sides = c.section("spin_wait_s");
+    s.spin_wait_fluid = sides.real_or("fluid", 0.0, range);
+    s.spin_wait_structure = sides.real_or("structure", 0.0, range);
+    return;
+  }
+  s.spin_wait_fluid = s.spin_wait_structure = c.real_or("spin_wait_s", 0.0, range);
+}
+
 }  // namespace
 
 CouplingSettings CouplingSettings::parse(const Config& c, ParticipantAir& air) {
@@ -109,7 +123,7 @@ CouplingSettings CouplingSettings::parse(const Config& c, ParticipantAir& air) {
   s.timeout = c.real_or("timeout_s", s.timeout, timeout_range);
   s.handshake_timeout = c.real_or("handshake_timeout_s", s.handshake_timeout, timeout_range);
   s.curve = c.boolean_or("curve", s.curve);
-  s.spin_wait = c.real_or("spin_wait_s", s.spin_wait, Bounds::closed(0.0, 1.0));
+  parse_spin_wait(c, s);
   // Read and checked with either scheme (used by "implicit" only), so that a
   // case switches scheme with one --set coupling.scheme=....
   s.implicit = parse_implicit(c.optional_section("implicit"));

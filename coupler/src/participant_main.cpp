@@ -148,7 +148,7 @@ int participant_main(int argc, char** argv, const std::string& program, Role rol
     options.name = program;
     options.timeout = coupling.timeout;
     options.handshake_timeout = coupling.handshake_timeout;
-    options.spin_wait = coupling.spin_wait;
+    options.spin_wait = role == Role::Fluid ? coupling.spin_wait_fluid : coupling.spin_wait_structure;
     curve_keys_from_environment(options);
     Participant link(options);
     try {

@@ -62,8 +62,19 @@ TEST(CouplingSettings, AddedMassDiskTakesTheCaseAir) {
 }
 
 TEST(CouplingSettings, SpinWaitIsBetweenZeroAndOneSecond) {
-  EXPECT_DOUBLE_EQ(parse(R"({})").spin_wait, 0.0);
-  EXPECT_DOUBLE_EQ(parse(R"({"spin_wait_s": 0.02})").spin_wait, 0.02);
+  EXPECT_DOUBLE_EQ(parse(R"({})").spin_wait_fluid, 0.0);
+  EXPECT_DOUBLE_EQ(parse(R"({})").spin_wait_structure, 0.0);
+  EXPECT_DOUBLE_EQ(parse(R"({"spin_wait_s": 0.02})").spin_wait_fluid, 0.02);
+  EXPECT_DOUBLE_EQ(parse(R"({"spin_wait_s": 0.02})").spin_wait_structure, 0.02);
   EXPECT_EQ(error_path(R"({"spin_wait_s": 2})"), "coupling.spin_wait_s");
   EXPECT_EQ(error_path(R"({"spin_wait_s": -0.1})"), "coupling.spin_wait_s");
+}
+
+TEST(CouplingSettings, SpinWaitPerSide) {
+  const CouplingSettings s = parse(R"({"spin_wait_s": {"fluid": 0.02}})");
+  EXPECT_DOUBLE_EQ(s.spin_wait_fluid, 0.02);
+  EXPECT_DOUBLE_EQ(s.spin_wait_structure, 0.0);  // a side left out does not poll
+  EXPECT_DOUBLE_EQ(parse(R"({"spin_wait_s": {"structure": 0.5}})").spin_wait_structure, 0.5);
+  EXPECT_EQ(error_path(R"({"spin_wait_s": {"fluid": 1.5}})"), "coupling.spin_wait_s.fluid");
+  EXPECT_EQ(error_path(R"({"spin_wait_s": {"structure": "long"}})"), "coupling.spin_wait_s.structure");
 }

@@ -34,7 +34,9 @@ struct CouplingSettings {
   std::string host = "127.0.0.1";   // coupling.host: address the fluid binds for tcp "auto"
   double timeout = 60.0;            // coupling.timeout_s [s]: longest wait for one message
   double handshake_timeout = 30.0;  // coupling.handshake_timeout_s [s]
-  double spin_wait = 0.0;           // coupling.spin_wait_s [s]: poll before blocking on a receive
+  // coupling.spin_wait_s [s]: poll before blocking on a receive; one number for
+  // both sides, or {"fluid": s, "structure": s} (a side left out: 0).
+  double spin_wait_fluid = 0.0, spin_wait_structure = 0.0;
   bool curve = true;                // coupling.curve: over tcp, authenticate and encrypt with CURVE
   ImplicitSettings implicit;
   AddedMassSettings added_mass;
