@@ -2,7 +2,8 @@
 # the air (the "air" section, the standard atmosphere), the HDF5 recorder,
 # run settings, logging, canopy-shape geometry and the interface mapping
 # (Lagrange interpolation along arc length, used by the grid, the fluid and a stub),
-# the thread count of the compute kernels (OpenMP).
+# the thread count of the compute kernels (OpenMP), and the tridiagonal line
+# solves of the grid and the fluid (header-only).
 add_library(cosim_common
   src/config.cpp
   src/key_spellings.cpp
@@ -24,7 +25,8 @@ target_link_libraries(cosim_common PUBLIC nlohmann_json::nlohmann_json hdf5::hdf
 
 if(COSIM_BUILD_TESTS)
   add_executable(common_tests tests/test_config.cpp tests/test_recorder.cpp tests/test_geometry.cpp
-    tests/test_standard_atmosphere.cpp tests/test_air_settings.cpp tests/test_mapping.cpp tests/test_state_archive.cpp)
+    tests/test_standard_atmosphere.cpp tests/test_air_settings.cpp tests/test_mapping.cpp tests/test_state_archive.cpp
+    tests/test_tridiagonal.cpp)
   target_link_libraries(common_tests PRIVATE cosim_common GTest::gtest_main)
   gtest_discover_tests(common_tests)
 endif()

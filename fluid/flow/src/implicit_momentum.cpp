@@ -2,6 +2,7 @@
 #include "cosim/flow/implicit_momentum.hpp"
 
 #include "cosim/common/threads.hpp"
+#include "cosim/common/tridiagonal.hpp"
 
 #include <omp.h>
 
@@ -42,9 +43,11 @@ double ImplicitMomentum::relax_line(int i, const std::vector<double>& diag, cons
                                     std::vector<double>& d, double* scratch) const {
   const FvMesh& m = *mesh_;
   const int ni = m.ni, nj = m.nj, base = m.cell(i, 0);
-  double* cf = scratch;
-  double* x = cf + nj;
-  // Forward elimination of  d_j x_j - lower_j x_(j-1) - upper_j x_(j+1) = rhs_j.
+  double* g = scratch;
+  double* x = g + nj;
+  // Forward elimination of  d_j x_j - lower_j x_(j-1) - upper_j x_(j+1) = rhs_j
+  // (the ratio form of cosim/common/tridiagonal.hpp, sub- and super-diagonal
+  // -lower and -upper).
   for (int j = 0; j < nj; ++j) {
     const int c = base + j;
     double s = r[c];
@@ -52,14 +55,11 @@ double ImplicitMomentum::relax_line(int i, const std::vector<double>& diag, cons
     if (i < ni - 1) s += to_minus_[m.xi_face(i + 1, j)] * d[c + nj];
     const double lower = j > 0 ? to_plus_[m.eta_face(i, j)] : 0.0;
     const double upper = j < nj - 1 ? to_minus_[m.eta_face(i, j + 1)] : 0.0;
-    const double c_prev = j > 0 ? cf[j - 1] : 0.0, x_prev = j > 0 ? x[j - 1] : 0.0;
-    const double b = diag[c] - lower * c_prev;
-    cf[j] = upper / b;
-    x[j] = (s + lower * x_prev) / b;
+    ratio_row(-lower, diag[c], -upper, s, j > 0 ? g[j - 1] : 0.0, j > 0 ? x[j - 1] : 0.0, g[j], x[j]);
   }
   double change = 0;
   for (int j = nj - 1; j >= 0; --j) {
-    if (j < nj - 1) x[j] += cf[j] * x[j + 1];
+    if (j < nj - 1) x[j] = ratio_back(x[j], g[j], x[j + 1]);
     const int c = base + j;
     change = std::max(change, std::abs(x[j] - d[c]));
     d[c] = x[j];

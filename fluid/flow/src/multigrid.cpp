@@ -2,6 +2,7 @@
 #include "multigrid.hpp"
 
 #include "cosim/common/threads.hpp"
+#include "cosim/common/tridiagonal.hpp"
 
 #include <omp.h>
 
@@ -222,43 +223,33 @@ void Multigrid::apply(int level, const std::vector<double>& x, std::vector<doubl
   add_links(L, x, y);
 }
 
-// Thomas factors of the line systems diag x_k - lower_k x_(k-1) - upper_k x_(k+1):
-// the operator is fixed for a whole pressure solve, so the elimination chain is
-// factored once per operator and every smoothing sweep only multiplies and adds.
-static void factor_line(int n, const double* diag, const double* lower, const double* upper, double* inv_beta,
-                        double* lower_over_beta, double* back) {
-  double beta = diag[0];
-  inv_beta[0] = 1.0 / beta, lower_over_beta[0] = 0.0, back[0] = 0.0;
-  for (int k = 1; k < n; ++k) {
-    back[k] = -upper[k - 1] / beta;
-    beta = diag[k] + lower[k] * back[k];
-    inv_beta[k] = 1.0 / beta;
-    lower_over_beta[k] = lower[k] * inv_beta[k];
-  }
-}
-
+// Thomas factors of the line systems diag x_k - lower_k x_(k-1) - upper_k x_(k+1)
+// (the ratio form of cosim/common/tridiagonal.hpp, sub- and super-diagonal
+// -lower and -upper): the operator is fixed for a whole pressure solve, so the
+// elimination chain is factored once per operator and every smoothing sweep
+// only multiplies and adds.
 void Multigrid::factor_lines(Level& L) {
   const int ni = L.ni, nj = L.nj, n = ni * nj;
-  L.j_inv.assign(n, 0), L.j_low.assign(n, 0), L.j_back.assign(n, 0);
-  L.i_inv.assign(n, 0), L.i_low.assign(n, 0), L.i_back.assign(n, 0);
+  L.j_inv.assign(n, 0), L.j_low.assign(n, 0), L.j_ratio.assign(n, 0);
+  L.i_inv.assign(n, 0), L.i_low.assign(n, 0), L.i_ratio.assign(n, 0);
   std::vector<double> d(std::max(ni, nj)), lo(d.size()), up(d.size());
   for (int i = 0; i < ni; ++i) {  // eta lines: cells (i, 0..nj-1), coupled through eta faces
     for (int j = 0; j < nj; ++j) {
       d[j] = L.diag[i * nj + j];
-      lo[j] = j > 0 ? L.aeta[i * (nj + 1) + j] : 0.0;
-      up[j] = j < nj - 1 ? L.aeta[i * (nj + 1) + j + 1] : 0.0;
+      lo[j] = -(j > 0 ? L.aeta[i * (nj + 1) + j] : 0.0);
+      up[j] = -(j < nj - 1 ? L.aeta[i * (nj + 1) + j + 1] : 0.0);
     }
     int o = i * nj;
-    factor_line(nj, d.data(), lo.data(), up.data(), &L.j_inv[o], &L.j_low[o], &L.j_back[o]);
+    factor_ratio(nj, lo.data(), d.data(), up.data(), &L.j_inv[o], &L.j_low[o], &L.j_ratio[o]);
   }
   for (int j = 0; j < nj; ++j) {  // xi lines: cells (0..ni-1, j), coupled through xi faces
     for (int i = 0; i < ni; ++i) {
       d[i] = L.diag[i * nj + j];
-      lo[i] = i > 0 ? L.axi[i * nj + j] : 0.0;
-      up[i] = i < ni - 1 ? L.axi[(i + 1) * nj + j] : 0.0;
+      lo[i] = -(i > 0 ? L.axi[i * nj + j] : 0.0);
+      up[i] = -(i < ni - 1 ? L.axi[(i + 1) * nj + j] : 0.0);
     }
     int o = j * ni;
-    factor_line(ni, d.data(), lo.data(), up.data(), &L.i_inv[o], &L.i_low[o], &L.i_back[o]);
+    factor_ratio(ni, lo.data(), d.data(), up.data(), &L.i_inv[o], &L.i_low[o], &L.i_ratio[o]);
   }
 }
 
@@ -274,7 +265,7 @@ void Multigrid::line_j(Level& L, int i) {
   const double* east = i < ni - 1 ? x + nj : nullptr;
   const double* a_west = L.axi.data() + o;
   const double* a_east = L.axi.data() + o + nj;
-  const double *inv = &L.j_inv[o], *low = &L.j_low[o], *back = &L.j_back[o];
+  const double *inv = &L.j_inv[o], *low = &L.j_low[o], *ratio = &L.j_ratio[o];
   const double* links = L.has_links() ? L.link_rhs.data() + o : nullptr;
   double y = 0;
   for (int j = 0; j < nj; ++j) {
@@ -282,10 +273,9 @@ void Multigrid::line_j(Level& L, int i) {
     if (west) s += a_west[j] * west[j];
     if (east) s += a_east[j] * east[j];
     if (links) s += links[j];
-    y = s * inv[j] + low[j] * y;
-    x[j] = y;
+    x[j] = y = factored_forward(s, inv[j], low[j], y);
   }
-  for (int j = nj - 2; j >= 0; --j) x[j] -= back[j + 1] * x[j + 1];
+  for (int j = nj - 2; j >= 0; --j) x[j] = ratio_back(x[j], ratio[j], x[j + 1]);
 }
 
 // Two interior eta lines i and k of the same colour (0 < i, k < ni - 1).
@@ -294,16 +284,19 @@ void Multigrid::line_j_pair(Level& L, int i, int k) {
   double *xi = L.x.data() + oi, *xk = L.x.data() + ok;
   const double *bi = L.b.data() + oi, *bk = L.b.data() + ok;
   const double *ai = L.axi.data() + oi, *ak = L.axi.data() + ok;
-  const double *inv_i = &L.j_inv[oi], *low_i = &L.j_low[oi], *back_i = &L.j_back[oi];
-  const double *inv_k = &L.j_inv[ok], *low_k = &L.j_low[ok], *back_k = &L.j_back[ok];
+  const double *inv_i = &L.j_inv[oi], *low_i = &L.j_low[oi], *ratio_i = &L.j_ratio[oi];
+  const double *inv_k = &L.j_inv[ok], *low_k = &L.j_low[ok], *ratio_k = &L.j_ratio[ok];
   double yi = 0, yk = 0;
   for (int j = 0; j < nj; ++j) {
     double si = bi[j] + ai[j] * xi[j - nj] + ai[j + nj] * xi[j + nj];
     double sk = bk[j] + ak[j] * xk[j - nj] + ak[j + nj] * xk[j + nj];
-    yi = si * inv_i[j] + low_i[j] * yi, yk = sk * inv_k[j] + low_k[j] * yk;
-    xi[j] = yi, xk[j] = yk;
+    xi[j] = yi = factored_forward(si, inv_i[j], low_i[j], yi);
+    xk[j] = yk = factored_forward(sk, inv_k[j], low_k[j], yk);
   }
-  for (int j = nj - 2; j >= 0; --j) xi[j] -= back_i[j + 1] * xi[j + 1], xk[j] -= back_k[j + 1] * xk[j + 1];
+  for (int j = nj - 2; j >= 0; --j) {
+    xi[j] = ratio_back(xi[j], ratio_i[j], xi[j + 1]);
+    xk[j] = ratio_back(xk[j], ratio_k[j], xk[j + 1]);
+  }
 }
 
 // The same on xi line j (stride nj in the cell numbering).
@@ -311,7 +304,7 @@ void Multigrid::line_i(Level& L, int j) {
   const int nj = L.nj, ni = L.ni;
   double* x = L.x.data();
   const double* b = L.b.data();
-  const double *inv = &L.i_inv[j * ni], *low = &L.i_low[j * ni], *back = &L.i_back[j * ni];
+  const double *inv = &L.i_inv[j * ni], *low = &L.i_low[j * ni], *ratio = &L.i_ratio[j * ni];
   const bool south = j > 0, north = j < nj - 1;
   const double* links = L.has_links() ? L.link_rhs.data() : nullptr;
   double y = 0;
@@ -321,10 +314,9 @@ void Multigrid::line_i(Level& L, int j) {
     if (south) s += L.aeta[i * (nj + 1) + j] * x[c - 1];
     if (north) s += L.aeta[i * (nj + 1) + j + 1] * x[c + 1];
     if (links) s += links[c];
-    y = s * inv[i] + low[i] * y;
-    x[c] = y;
+    x[c] = y = factored_forward(s, inv[i], low[i], y);
   }
-  for (int i = ni - 2; i >= 0; --i) x[i * nj + j] -= back[i + 1] * x[(i + 1) * nj + j];
+  for (int i = ni - 2; i >= 0; --i) x[i * nj + j] = ratio_back(x[i * nj + j], ratio[i], x[(i + 1) * nj + j]);
 }
 
 // Two interior xi lines j and k of the same colour (0 < j, k < nj - 1).
@@ -332,20 +324,20 @@ void Multigrid::line_i_pair(Level& L, int j, int k) {
   const int nj = L.nj, ni = L.ni;
   double* x = L.x.data();
   const double* b = L.b.data();
-  const double *inv_j = &L.i_inv[j * ni], *low_j = &L.i_low[j * ni], *back_j = &L.i_back[j * ni];
-  const double *inv_k = &L.i_inv[k * ni], *low_k = &L.i_low[k * ni], *back_k = &L.i_back[k * ni];
+  const double *inv_j = &L.i_inv[j * ni], *low_j = &L.i_low[j * ni], *ratio_j = &L.i_ratio[j * ni];
+  const double *inv_k = &L.i_inv[k * ni], *low_k = &L.i_low[k * ni], *ratio_k = &L.i_ratio[k * ni];
   double yj = 0, yk = 0;
   for (int i = 0; i < ni; ++i) {
     const int cj = i * nj + j, ck = i * nj + k;
     const double* a = L.aeta.data() + i * (nj + 1);
     double sj = b[cj] + a[j] * x[cj - 1] + a[j + 1] * x[cj + 1];
     double sk = b[ck] + a[k] * x[ck - 1] + a[k + 1] * x[ck + 1];
-    yj = sj * inv_j[i] + low_j[i] * yj, yk = sk * inv_k[i] + low_k[i] * yk;
-    x[cj] = yj, x[ck] = yk;
+    x[cj] = yj = factored_forward(sj, inv_j[i], low_j[i], yj);
+    x[ck] = yk = factored_forward(sk, inv_k[i], low_k[i], yk);
   }
   for (int i = ni - 2; i >= 0; --i) {
-    x[i * nj + j] -= back_j[i + 1] * x[(i + 1) * nj + j];
-    x[i * nj + k] -= back_k[i + 1] * x[(i + 1) * nj + k];
+    x[i * nj + j] = ratio_back(x[i * nj + j], ratio_j[i], x[(i + 1) * nj + j]);
+    x[i * nj + k] = ratio_back(x[i * nj + k], ratio_k[i], x[(i + 1) * nj + k]);
   }
 }
 

@@ -1,5 +1,6 @@
 #include "cosim/grid/elliptic_solver.hpp"
 
+#include "cosim/common/tridiagonal.hpp"
 #include "cosim/grid/clustering.hpp"
 
 #include <algorithm>
@@ -73,123 +74,6 @@ struct Line {
     r2 = v[9], s2 = v[10], psi = v[11];
   }
 };
-
-// Thomas algorithm for rows first..last with K right-hand sides sharing the
-// matrix (a, b, c); one division per row (the pivot's reciprocal, kept in b).
-template <int K>
-void thomas(Line& w, double* const (&r)[K], int first, int last) {
-  double* a = w.a;
-  double* b = w.b;
-  const double* c = w.c;
-  b[first] = 1.0 / b[first];
-  for (int j = first + 1; j <= last; ++j) {
-    const double m = a[j] * b[j - 1];
-    b[j] = 1.0 / (b[j] - m * c[j - 1]);
-    for (int k = 0; k < K; ++k) r[k][j] -= m * r[k][j - 1];
-  }
-  for (int k = 0; k < K; ++k) r[k][last] *= b[last];
-  for (int j = last - 1; j >= first; --j)
-    for (int k = 0; k < K; ++k) r[k][j] = (r[k][j] - c[j] * r[k][j + 1]) * b[j];
-}
-
-// The same system solved by eliminating from both ends at once toward the
-// middle (a twisted factorisation, van der Vorst, Parallel Comput. 5, 45,
-// 1987): two independent dependency chains of half the length, a division
-// per row each; the two reduced rows at the middle close the system.
-template <int K>
-void thomas_twisted(Line& w, double* const (&r)[K], int first, int last) {
-  if (last - first < 3) {
-    thomas<K>(w, r, first, last);
-    return;
-  }
-  double* a = w.a;
-  double* b = w.b;
-  const double* c = w.c;
-  const int mid = (first + last) / 2;  // rows first..mid from the top, mid + 1..last from the bottom
-  auto down = [&](int j) {             // row j reduced by row j - 1 (the top part)
-    const double m = a[j] * b[j - 1];
-    b[j] = 1.0 / (b[j] - m * c[j - 1]);
-    for (int k = 0; k < K; ++k) r[k][j] -= m * r[k][j - 1];
-  };
-  auto up = [&](int j) {  // row j reduced by row j + 1 (the bottom part)
-    const double m = c[j] * b[j + 1];
-    b[j] = 1.0 / (b[j] - m * a[j + 1]);
-    for (int k = 0; k < K; ++k) r[k][j] -= m * r[k][j + 1];
-  };
-  b[first] = 1.0 / b[first];
-  b[last] = 1.0 / b[last];
-  int top = first + 1, bottom = last - 1;
-  for (; top <= mid && bottom > mid; ++top, --bottom) down(top), up(bottom);
-  for (; top <= mid; ++top) down(top);
-  for (; bottom > mid; --bottom) up(bottom);
-  // Rows mid and mid + 1: x_m = (r_m - c_m x_(m+1)) b_m and a_(m+1) x_m + x_(m+1) / b_(m+1) = r_(m+1).
-  const double m = a[mid + 1] * b[mid];
-  const double pivot = 1.0 / (1.0 / b[mid + 1] - m * c[mid]);
-  for (int k = 0; k < K; ++k) {
-    r[k][mid + 1] = (r[k][mid + 1] - m * r[k][mid]) * pivot;
-    r[k][mid] = (r[k][mid] - c[mid] * r[k][mid + 1]) * b[mid];
-  }
-  int above = mid - 1, below = mid + 2;
-  for (; above >= first && below <= last; --above, ++below)
-    for (int k = 0; k < K; ++k) {
-      r[k][above] = (r[k][above] - c[above] * r[k][above + 1]) * b[above];
-      r[k][below] = (r[k][below] - a[below] * r[k][below - 1]) * b[below];
-    }
-  for (; above >= first; --above)
-    for (int k = 0; k < K; ++k) r[k][above] = (r[k][above] - c[above] * r[k][above + 1]) * b[above];
-  for (; below <= last; ++below)
-    for (int k = 0; k < K; ++k) r[k][below] = (r[k][below] - a[below] * r[k][below - 1]) * b[below];
-}
-
-// One tridiagonal system (a, b, c; right-hand side r) on rows first..last
-// for a twisted solve stepped together with others.
-struct TwistedSystem {
-  double *a, *b, *c, *r;
-  int first, last, mid;
-  TwistedSystem(Line& w, double* rhs, int f, int l)
-      : a(w.a), b(w.b), c(w.c), r(rhs), first(f), last(l), mid((f + l) / 2) {}
-  void start() { b[first] = 1.0 / b[first], b[last] = 1.0 / b[last]; }
-  void down(int j) {
-    const double m = a[j] * b[j - 1];
-    b[j] = 1.0 / (b[j] - m * c[j - 1]);
-    r[j] -= m * r[j - 1];
-  }
-  void up(int j) {
-    const double m = c[j] * b[j + 1];
-    b[j] = 1.0 / (b[j] - m * a[j + 1]);
-    r[j] -= m * r[j + 1];
-  }
-  void meet() {
-    const double m = a[mid + 1] * b[mid];
-    r[mid + 1] = (r[mid + 1] - m * r[mid]) / (1.0 / b[mid + 1] - m * c[mid]);
-    r[mid] = (r[mid] - c[mid] * r[mid + 1]) * b[mid];
-  }
-  void above(int j) { r[j] = (r[j] - c[j] * r[j + 1]) * b[j]; }
-  void below(int j) { r[j] = (r[j] - a[j] * r[j - 1]) * b[j]; }
-};
-
-// The two xi-line systems of a row at once, x (matrix w, rhs w.rx) on
-// 1..n-1 and y (matrix wy, rhs wy.ry) on 0..n, each solved from both ends
-// (see thomas_twisted): four dependency chains advancing together.
-void thomas_xi(Line& w, Line& wy, int n) {
-  TwistedSystem sx(w, w.rx, 1, n - 1), sy(wy, wy.ry, 0, n);
-  sx.start(), sy.start();
-  int xt = sx.first + 1, xb = sx.last - 1, yt = sy.first + 1, yb = sy.last - 1;
-  while (xt <= sx.mid || xb > sx.mid || yt <= sy.mid || yb > sy.mid) {
-    if (xt <= sx.mid) sx.down(xt++);
-    if (xb > sx.mid) sx.up(xb--);
-    if (yt <= sy.mid) sy.down(yt++);
-    if (yb > sy.mid) sy.up(yb--);
-  }
-  sx.meet(), sy.meet();
-  int xa = sx.mid - 1, xw = sx.mid + 2, ya = sy.mid - 1, yw = sy.mid + 2;
-  while (xa >= sx.first || xw <= sx.last || ya >= sy.first || yw <= sy.last) {
-    if (xa >= sx.first) sx.above(xa--);
-    if (xw <= sx.last) sx.below(xw++);
-    if (ya >= sy.first) sy.above(ya--);
-    if (yw <= sy.last) sy.below(yw++);
-  }
-}
 
 double psi_at(const SolverBackground& bg, const WallControl& c, int i, int j) {
   return std::clamp(bg.psi_line[i] + c.q[i] * bg.decay[j], -kPsiLimit, kPsiLimit);
@@ -298,8 +182,7 @@ double interior_line(StructuredGrid& g, WallControl& c, const SolverBackground& 
   w.ry[2] -= w.a[2] * y0[1];
   w.rx[nj - 1] -= w.c[nj - 1] * x0[nj];
   w.ry[nj - 1] -= w.c[nj - 1] * y0[nj];
-  double* const r[6] = {w.rx, w.ry, w.ux, w.uy, w.vx, w.vy};
-  thomas_twisted<6>(w, r, 2, nj - 1);
+  TridiagonalLU<6>{w.a, w.b, w.c, {w.rx, w.ry, w.ux, w.uy, w.vx, w.vy}}.solve_twisted(2, nj - 1);
   const double r1x = w.a[1] * x0[0] + w.b[1] * x0[1] + w.c[1] * w.rx[2] - w.rx[1];
   const double r1y = w.a[1] * y0[0] + w.b[1] * y0[1] + w.c[1] * w.ry[2] - w.ry[1];
   const double m11 = w.ux[1] - w.c[1] * w.ux[2], m12 = w.vx[1] - w.c[1] * w.vx[2];
@@ -344,8 +227,7 @@ double axis_line(StructuredGrid& g, WallControl& c, const SolverBackground& bg, 
   if (!modify) return residual;
   w.ry[2] -= w.a[2] * y0[1];
   w.ry[nj - 1] -= w.c[nj - 1] * y0[nj];
-  double* const r[2] = {w.ry, w.vy};
-  thomas_twisted<2>(w, r, 2, nj - 1);
+  TridiagonalLU<2>{w.a, w.b, w.c, {w.ry, w.vy}}.solve_twisted(2, nj - 1);
   const double r1 = w.a[1] * y0[0] + w.b[1] * y0[1] + w.c[1] * w.ry[2] - w.ry[1];
   const double dq = std::clamp(-r1 / (w.vy[1] - w.c[1] * w.vy[2]), -0.2, 0.2);
   for (int j = 2; j < nj; ++j) y0[j] += omega * (w.ry[j] - dq * w.vy[j] - y0[j]);
@@ -387,8 +269,9 @@ void xi_line(StructuredGrid& g, const WallControl& c, const SolverBackground& bg
     wy.ry[i] = -ga * (g.y[k + 1] + g.y[k - 1]) - ga * psi * ye + 2.0 * be * yxe - al * phi * yx;
   }
   // x: columns 1..ni-1 with x = 0 at both axis ends (no boundary terms);
-  // y: columns 0..ni with the axis rows.
-  thomas_xi(w, wy, ni);
+  // y: columns 0..ni with the axis rows; the two solved together.
+  TridiagonalLU<1> sx{w.a, w.b, w.c, {w.rx}}, sy{wy.a, wy.b, wy.c, {wy.ry}};
+  solve_twisted_pair(sx, 1, ni - 1, sy, 0, ni);
   for (int i = 0; i <= ni; ++i) {
     const std::size_t k = g.at(i, j);
     if (i > 0 && i < ni) g.x[k] += omega * (w.rx[i] - g.x[k]);
