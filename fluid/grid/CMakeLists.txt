@@ -32,7 +32,8 @@ if(COSIM_BUILD_TESTS)
     tests/test_sphere_grid.cpp
     tests/test_canopy_grid.cpp
     tests/test_settings.cpp
-    tests/test_grid_file.cpp)
+    tests/test_grid_file.cpp
+    tests/test_band_lu.cpp)
   target_link_libraries(grid_tests PRIVATE cosim_grid GTest::gtest_main)
   gtest_discover_tests(grid_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -15,14 +15,33 @@ void BandLU::resize(int n, int kl, int ku) {
   pivot_.assign(n, 0);
 }
 
+// LAPACKE's dgbtrf and dgbtrs scan their whole input for NaN on every call
+// (LAPACKE_dgb_nancheck); the _work calls do the same arithmetic without it.
+// The same errors come from the scans here instead: of the matrix and of its
+// factors (dgbtrs would scan those on every solve) once per factorisation,
+// and of the right-hand side (its length only) per solve.
+namespace {
+
+bool has_nan(const std::vector<double>& v) {
+  return std::any_of(v.begin(), v.end(), [](double x) { return std::isnan(x); });
+}
+
+}  // namespace
+
 bool BandLU::factor() {
-  const lapack_int info = LAPACKE_dgbtrf(LAPACK_COL_MAJOR, n_, n_, kl_, ku_, ab_.data(), ld_, pivot_.data());
+  if (has_nan(ab_)) throw std::logic_error("BandLU: the matrix to factor has a NaN entry");
+  const lapack_int info = LAPACKE_dgbtrf_work(LAPACK_COL_MAJOR, n_, n_, kl_, ku_, ab_.data(), ld_, pivot_.data());
   if (info < 0) throw std::logic_error("BandLU: LAPACKE_dgbtrf rejected argument " + std::to_string(-info));
-  return info == 0;  // info > 0: U(info, info) is exactly zero
+  if (info > 0) return false;  // U(info, info) is exactly zero
+  if (has_nan(ab_)) throw std::logic_error("BandLU: the factors have a NaN entry (the matrix an infinite one)");
+  return true;
 }
 
 void BandLU::solve(double* b) const {
-  const lapack_int info = LAPACKE_dgbtrs(LAPACK_COL_MAJOR, 'N', n_, kl_, ku_, 1, ab_.data(), ld_, pivot_.data(), b, n_);
+  for (int k = 0; k < n_; ++k)
+    if (std::isnan(b[k])) throw std::logic_error("BandLU: the right-hand side is NaN at row " + std::to_string(k));
+  const lapack_int info =
+      LAPACKE_dgbtrs_work(LAPACK_COL_MAJOR, 'N', n_, kl_, ku_, 1, ab_.data(), ld_, pivot_.data(), b, n_);
   if (info != 0) throw std::logic_error("BandLU: LAPACKE_dgbtrs rejected argument " + std::to_string(-info));
 }
 

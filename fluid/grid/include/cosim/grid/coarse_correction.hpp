@@ -28,7 +28,9 @@ class BandLU {
   void resize(int n, int kl, int ku);
   // Entry (r, c) of the matrix, |r - c| within the band; before factor().
   double& at(int r, int c) { return ab_[static_cast<std::size_t>(c) * ld_ + (kl_ + ku_ + r - c)]; }
-  bool factor();  // false when singular
+  // False when singular; std::logic_error on a NaN in the matrix or its factors.
+  bool factor();
+  // b: the right-hand side, then the solution; std::logic_error on a NaN in it.
   void solve(double* b) const;
   void archive(StateArchive& a);  // restart (saved or loaded)
 
