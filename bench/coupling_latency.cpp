@@ -66,6 +66,7 @@ InterfaceState sample_state() {
 
 std::vector<zmq::message_t> copy(const std::vector<zmq::message_t>& frames) {
   std::vector<zmq::message_t> out;
+  out.reserve(frames.size());
   for (const auto& f : frames) out.emplace_back(f.data(), f.size());
   return out;
 }

@@ -240,7 +240,7 @@ std::string Config::spelled(const std::string& key) const {
                                               "; remove the deprecated " + old);
     return key;
   }
-  const std::string old = deprecated_spelling(key);
+  std::string old = deprecated_spelling(key);
   if (old.empty() || !node_->contains(old)) return key;
   const std::string path = join(path_, old);
   if (shared_->warned.insert(path).second)

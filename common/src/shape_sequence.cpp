@@ -13,7 +13,7 @@ ShapeSequence read_shape_sequence(const std::string& file) {
   s.time = read_dataset(file, "/shapes/time", dt);
   auto x = read_dataset(file, "/shapes/x", dx);
   auto y = read_dataset(file, "/shapes/y", dy);
-  if (dt.size() != 1 || s.time.size() < 1) throw std::runtime_error(file + ": /shapes/time must be a 1-D array");
+  if (dt.size() != 1 || s.time.empty()) throw std::runtime_error(file + ": /shapes/time must be a 1-D array");
   if (dx.size() != 2 || dx != dy || dx[0] != s.time.size() || dx[1] < 2)
     throw std::runtime_error(file + ": /shapes/x and /shapes/y must both be (frames, nodes) with frames = " +
                              std::to_string(s.time.size()) + " and nodes >= 2");

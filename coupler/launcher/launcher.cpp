@@ -105,6 +105,7 @@ pid_t spawn(const std::vector<std::string>& argv, const std::map<std::string, st
     if (devnull >= 0) ::dup2(devnull, STDIN_FILENO);
     for (const auto& [k, v] : env) ::setenv(k.c_str(), v.c_str(), 1);
     std::vector<char*> args;
+    args.reserve(argv.size() + 1);
     for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
     ::execv(args[0], args.data());
@@ -227,7 +228,7 @@ void reap(Child& c) {
 }
 
 // SIGTERM, then SIGKILL after `grace`: whatever happens, nobody is left behind.
-void stop(std::vector<Child*> children, double grace) {
+void stop(const std::vector<Child*>& children, double grace) {
   for (Child* c : children) signal_child(*c, SIGTERM);
   auto deadline = Clock::now() + std::chrono::duration<double>(grace);
   for (;;) {
@@ -411,11 +412,9 @@ int launch(const CaseSummary& c, const LaunchOptions& o) {
     try {
       nlohmann::json j = nlohmann::json::parse(message.to_string());
       if (std::optional<RunStatus> status = RunStatus::from_json(j)) {
-        for (Child* child : children)
-          if (child->role == status->role) {
-            child->report = std::move(status);
-            break;  // one child per role; `status` is moved from
-          }
+        const auto sender =  // one child per role
+            std::find_if(children.begin(), children.end(), [&](const Child* c) { return c->role == status->role; });
+        if (sender != children.end()) (*sender)->report = std::move(status);
       } else {
         line.update(j);
         have_report = true;

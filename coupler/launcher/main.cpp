@@ -87,7 +87,7 @@ int sweep_main(int argc, char** argv) {
     } else if (arg == "--time" && has_value) {
       slurm_options.time_limit = argv[++i];
     } else if (arg == "--sbatch-arg" && has_value) {
-      slurm_options.sbatch_args.push_back(argv[++i]);
+      slurm_options.sbatch_args.emplace_back(argv[++i]);
     } else {
       std::cerr << "cosim: unknown or incomplete argument '" << arg << "'\n";
       usage();
@@ -219,7 +219,7 @@ int main(int argc, char** argv) {
     std::string arg = argv[i];
     if (arg == "--out" && i + 1 < argc && command == "run") out_dir = argv[++i];
     else if (arg == "--set" && i + 1 < argc)
-      overrides.push_back(argv[++i]);
+      overrides.emplace_back(argv[++i]);
     else if (arg == "--overwrite" && command == "run")
       overwrite = true;
     else {

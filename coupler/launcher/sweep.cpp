@@ -79,7 +79,7 @@ SweepParameter read_parameter(const nlohmann::json& j, std::size_t k, const nloh
     throw ConfigError(element_path(k, "count"), "required with a range: an integer >= 2 (both ends included)");
   const double from = j["from"].get<double>(), to = j["to"].get<double>();
   const long n = j["count"].get<long>();
-  for (long i = 0; i < n; ++i) p.values.push_back(i == n - 1 ? to : from + (to - from) * double(i) / double(n - 1));
+  for (long i = 0; i < n; ++i) p.values.emplace_back(i == n - 1 ? to : from + (to - from) * double(i) / double(n - 1));
   return p;
 }
 

@@ -51,17 +51,21 @@ void FieldWriter::write_xdmf(int ni, int nj) const {
     << "  <Grid Name=\"fluid\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (int k = 0; k < count(); ++k) {
     const std::string group = group_name(k);
-    auto item = [&](const std::string& name) {
-      return "<DataItem Dimensions=\"" + dims + "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" + h5_name_ +
-             ":" + group + "/" + name + "</DataItem>";
+    auto item = [&](const char* name) {  // written into x: no temporary strings
+      x << "<DataItem Dimensions=\"" << dims << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5_name_
+        << ":" << group << "/" << name << "</DataItem>";
     };
     x << "   <Grid Name=\"" << group.substr(8) << "\" GridType=\"Uniform\">\n"
       << "    <Time Value=\"" << times_[k] << "\"/>\n"
       << "    <Topology TopologyType=\"2DSMesh\" Dimensions=\"" << dims << "\"/>\n"
-      << "    <Geometry GeometryType=\"X_Y\">" << item("x") << item("y") << "</Geometry>\n";
-    for (const char* a : {"u", "v", "p"})
-      x << "    <Attribute Name=\"" << a << "\" AttributeType=\"Scalar\" Center=\"Node\">" << item(a)
-        << "</Attribute>\n";
+      << "    <Geometry GeometryType=\"X_Y\">";
+    item("x"), item("y");
+    x << "</Geometry>\n";
+    for (const char* a : {"u", "v", "p"}) {
+      x << "    <Attribute Name=\"" << a << "\" AttributeType=\"Scalar\" Center=\"Node\">";
+      item(a);
+      x << "</Attribute>\n";
+    }
     x << "   </Grid>\n";
   }
   x << "  </Grid>\n </Domain>\n</Xdmf>\n";

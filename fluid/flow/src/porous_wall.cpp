@@ -112,6 +112,7 @@ std::vector<PorousFacePair> thin_shell_pairs(const FvMesh& m, int surface_cells)
   if (surface_cells < 1 || 2 * surface_cells > m.ni)
     throw std::invalid_argument("thin_shell_pairs: surface cells out of range");
   std::vector<PorousFacePair> pairs;
+  pairs.reserve(surface_cells);
   for (int k = 0; k < surface_cells; ++k)
     pairs.push_back({m.boundary_face(Side::South, m.ni - 1 - k), m.boundary_face(Side::South, k)});
   return pairs;

@@ -35,6 +35,7 @@ void PressureSolver::set_operator(const FvMesh& m, const std::vector<PressureLin
   if (s.n != nc) s.analysed = false;
   s.n = nc;
   std::vector<std::pair<int, int>> pattern;
+  pattern.reserve(links.size());
   for (const PressureLink& l : links) pattern.emplace_back(l.a, l.b);
   if (pattern != s.link_pattern) s.analysed = false, s.link_pattern = std::move(pattern);
   if (settings_.method == PressureMethod::ConjugateGradientMultigrid) {

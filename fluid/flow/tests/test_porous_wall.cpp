@@ -52,6 +52,7 @@ AleFlowSolver make_plate(const Plate& c) {
   bc[Side::North].kind = BoundaryKind::Symmetry;
   const FvMesh& m = s.mesh();
   std::vector<PorousFacePair> pairs;  // the flow leaves through the East face and comes back through the West
+  pairs.reserve(c.nj);
   for (int k = 0; k < c.nj; ++k) pairs.push_back({m.boundary_face(Side::East, k), m.boundary_face(Side::West, k)});
   s.set_porous_baffle(PorousBaffle(c.law, pairs));
   const bool axi = c.axisymmetric;

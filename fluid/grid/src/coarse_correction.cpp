@@ -101,7 +101,7 @@ CoarseLines CoarseLines::rows(int nj, int spacing) {
 // equations (fine row 1), which reach the positions of coarse row 1 only.
 void CoarseCorrection::galerkin_product(const StructuredGrid& g, const std::vector<double>& jacobian) {
   const int Nj = cj_.cells();
-  const std::size_t H = static_cast<std::size_t>(Nj + 1);
+  const std::size_t H = static_cast<std::size_t>(Nj) + 1;
   semi_.assign(static_cast<std::size_t>(ni_ + 1) * H * 40, 0.0);
   auto axis = [&](int i) { return i == 0 || i == ni_; };
   for (int i = 0; i <= ni_; ++i)
@@ -228,7 +228,7 @@ bool CoarseCorrection::build(const StructuredGrid& g, const std::vector<double>&
 double CoarseCorrection::solve(const std::vector<double>& rx, const std::vector<double>& ry) {
   if (!ready_) return 0.0;
   const int Ni = ci_.cells(), Nj = cj_.cells();
-  const std::size_t J1 = static_cast<std::size_t>(nj_ + 1), H = static_cast<std::size_t>(Nj + 1);
+  const std::size_t J1 = static_cast<std::size_t>(nj_) + 1, H = static_cast<std::size_t>(Nj) + 1;
   // Restriction P^T (-R): along the rows of each column (row 1 to the control
   // equations), then across the columns.
   std::fill(half_x_.begin(), half_x_.end(), 0.0);
@@ -278,7 +278,7 @@ double CoarseCorrection::solve(const std::vector<double>& rx, const std::vector<
 void CoarseCorrection::add_to(StructuredGrid& g, std::vector<double>& p, std::vector<double>& q, double scale) {
   if (!ready_) return;
   const int Ni = ci_.cells(), Nj = cj_.cells();
-  const std::size_t H = static_cast<std::size_t>(Nj + 1);
+  const std::size_t H = static_cast<std::size_t>(Nj) + 1;
   // Prolongation: across the columns, then along the rows of each column.
   for (int i = 0; i <= ni_; ++i) {
     const int I0 = ci_.left[i], I1 = std::min(I0 + 1, Ni);

@@ -241,7 +241,7 @@ double axis_line(StructuredGrid& g, WallControl& c, const SolverBackground& bg, 
 void xi_line(StructuredGrid& g, const WallControl& c, const SolverBackground& bg, int j, double omega, Line& w,
              Line& wy) {
   const int ni = g.ni;
-  const std::size_t J = static_cast<std::size_t>(g.nj + 1);
+  const std::size_t J = static_cast<std::size_t>(g.nj) + 1;
   for (int i = 0; i <= ni; ++i) {
     const std::size_t k = g.at(i, j);
     const double psi = psi_at(bg, c, i, j);

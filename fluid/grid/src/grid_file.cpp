@@ -77,7 +77,7 @@ GridFile::~GridFile() = default;
 
 void GridFile::append(double time, const StructuredGrid& g, int iterations, const QualityReport& q) {
   Impl& m = *impl_;
-  if (static_cast<hsize_t>(g.ni + 1) != m.ni1 || static_cast<hsize_t>(g.nj + 1) != m.nj1)
+  if (static_cast<hsize_t>(g.ni) + 1 != m.ni1 || static_cast<hsize_t>(g.nj) + 1 != m.nj1)
     throw std::invalid_argument(m.name + ": grid size differs from the file's");
   m.append(m.x, 3, g.x.data());
   m.append(m.y, 3, g.y.data());

@@ -184,7 +184,7 @@ TEST(CanopyGrid, ExtrapolatedUpdatesMatchAFromScratchSolve) {
 TEST(CanopyGrid, AbsurdShapesAreRefusedAtOnce) {
   GridSettings s;
   const Meridian base = cap_cone(kC9Meridian, 1.2, 1.3, 25);
-  auto refused = [&](Meridian m, const std::string& why) {
+  auto refused = [&](const Meridian& m, const std::string& why) {
     CGrid grid(s);
     const auto start = std::chrono::steady_clock::now();
     try {

@@ -29,7 +29,7 @@ using CvodeStats = IntegratorStats;
 class CvodeIntegrator : public OdeIntegrator {
  public:
   CvodeIntegrator(OdeSystem& system, double t0, const std::vector<double>& y0, const CvodeSettings& settings);
-  ~CvodeIntegrator();
+  ~CvodeIntegrator() override;
   CvodeIntegrator(const CvodeIntegrator&) = delete;
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
 

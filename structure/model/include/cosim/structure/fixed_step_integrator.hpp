@@ -60,7 +60,7 @@ bool is_implicit(FixedStepSettings::Table table);
 class FixedStepIntegrator : public OdeIntegrator {
  public:
   FixedStepIntegrator(OdeSystem& system, double t0, const std::vector<double>& y0, const FixedStepSettings& settings);
-  ~FixedStepIntegrator();
+  ~FixedStepIntegrator() override;
   FixedStepIntegrator(const FixedStepIntegrator&) = delete;
   FixedStepIntegrator& operator=(const FixedStepIntegrator&) = delete;
 
