@@ -58,9 +58,10 @@ void expect_solution(const System& s, int k, const double* x, const char* form) 
         << form << ", rows " << s.first << ".." << s.last << ", rhs " << k << ", row " << s.first + i;
 }
 
+// The LU of s on a copy of its diagonal (b), solving in place of its right-hand sides.
 template <int K>
 cosim::TridiagonalLU<K> lu_of(System& s, std::vector<double>& b) {
-  b = s.b;
+  b = std::vector<double>(s.b);
   cosim::TridiagonalLU<K> lu{s.a.data(), b.data(), s.c.data(), {}};
   for (int k = 0; k < K; ++k) lu.r[k] = s.r[k].data();
   return lu;
