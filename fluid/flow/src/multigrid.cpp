@@ -290,8 +290,8 @@ void Multigrid::line_j_pair(Level& L, int i, int k) {
   for (int j = 0; j < nj; ++j) {
     double si = bi[j] + ai[j] * xi[j - nj] + ai[j + nj] * xi[j + nj];
     double sk = bk[j] + ak[j] * xk[j - nj] + ak[j + nj] * xk[j + nj];
-    xi[j] = yi = factored_forward(si, inv_i[j], low_i[j], yi);
-    xk[j] = yk = factored_forward(sk, inv_k[j], low_k[j], yk);
+    yi = factored_forward(si, inv_i[j], low_i[j], yi), yk = factored_forward(sk, inv_k[j], low_k[j], yk);
+    xi[j] = yi, xk[j] = yk;
   }
   for (int j = nj - 2; j >= 0; --j) {
     xi[j] = ratio_back(xi[j], ratio_i[j], xi[j + 1]);
@@ -332,8 +332,8 @@ void Multigrid::line_i_pair(Level& L, int j, int k) {
     const double* a = L.aeta.data() + i * (nj + 1);
     double sj = b[cj] + a[j] * x[cj - 1] + a[j + 1] * x[cj + 1];
     double sk = b[ck] + a[k] * x[ck - 1] + a[k + 1] * x[ck + 1];
-    x[cj] = yj = factored_forward(sj, inv_j[i], low_j[i], yj);
-    x[ck] = yk = factored_forward(sk, inv_k[i], low_k[i], yk);
+    yj = factored_forward(sj, inv_j[i], low_j[i], yj), yk = factored_forward(sk, inv_k[i], low_k[i], yk);
+    x[cj] = yj, x[ck] = yk;
   }
   for (int i = ni - 2; i >= 0; --i) {
     x[i * nj + j] = ratio_back(x[i * nj + j], ratio_j[i], x[(i + 1) * nj + j]);
