@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <sstream>
 
@@ -32,7 +33,11 @@ void check_state(const InterfaceState& s, long step, std::size_t n) {
 }
 
 bool same_state(const InterfaceState& a, const InterfaceState& b) {
-  auto same = [](double p, double q) { return std::memcmp(&p, &q, sizeof p) == 0; };
+  auto same = [](double p, double q) {  // the bits, so that -0 differs from 0 and NaN equals itself
+    std::uint64_t bp = 0, bq = 0;
+    std::memcpy(&bp, &p, sizeof p), std::memcpy(&bq, &q, sizeof q);
+    return bp == bq;
+  };
   auto same_all = [&](const std::vector<double>& p, const std::vector<double>& q) {
     return p.size() == q.size() && std::equal(p.begin(), p.end(), q.begin(), same);
   };
