@@ -138,7 +138,7 @@ StateArchive StateArchive::load(const std::string& file) {
     } else if (e.type == Type::Text) {
       e.text = c.take_bytes(count);
     } else {
-      throw std::runtime_error(file + ": entry '" + name + "' of unknown type");
+      throw std::runtime_error(std::string(file).append(": entry '").append(name).append("' of unknown type"));
     }
     a.entries_.emplace(name, std::move(e));
   }

@@ -357,7 +357,7 @@ std::string checkpoint_to_continue(const std::string& run_dir, const Config& roo
                          proto::kVersion};
     const nlohmann::json& part = latest->manifest["parts"].value(role, nlohmann::json::object());
     const std::string differs = restart_mismatch(part, here);
-    if (!differs.empty()) why += "\n  the " + role + "'s part: " + differs;
+    if (!differs.empty()) why.append("\n  the ").append(role).append("'s part: ").append(differs);
   }
   if (!why.empty()) throw std::runtime_error("checkpoint " + latest->dir + " cannot continue this run:" + why);
   // Torn checkpoints after it (a crash during their writes) would be in the way.
