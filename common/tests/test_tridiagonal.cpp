@@ -127,15 +127,16 @@ TEST(Tridiagonal, RatioFormAndItsFactorsSolveDominantSystems) {
   std::mt19937 rng(99);
   for (int n = 1; n <= 40; n += 3) {
     const System s(0, n - 1, 3, rng);
-    std::vector<double> g(n), y(n);
+    std::vector<double> l(n), u(n), g(n), y(n);  // the couplings of the M-matrix sign convention
+    for (int j = 0; j < n; ++j) l[j] = -s.a[j], u[j] = -s.c[j];
     for (int k = 0; k < 3; ++k) {
       for (int j = 0; j < n; ++j)
-        cosim::ratio_row(s.a[j], s.b[j], s.c[j], s.r[k][j], j > 0 ? g[j - 1] : 0.0, j > 0 ? y[j - 1] : 0.0, g[j], y[j]);
+        cosim::ratio_row(l[j], s.b[j], u[j], s.r[k][j], j > 0 ? g[j - 1] : 0.0, j > 0 ? y[j - 1] : 0.0, g[j], y[j]);
       for (int j = n - 2; j >= 0; --j) y[j] = cosim::ratio_back(y[j], g[j], y[j + 1]);
       expect_solution(s, k, y.data(), "ratio form");
     }
     std::vector<double> inv(n), low(n), ratio(n), x(n);
-    cosim::factor_ratio(n, s.a.data(), s.b.data(), s.c.data(), inv.data(), low.data(), ratio.data());
+    cosim::factor_ratio(n, l.data(), s.b.data(), u.data(), inv.data(), low.data(), ratio.data());
     EXPECT_EQ(ratio, g);  // the same pivots and ratios as row by row
     for (int k = 0; k < 3; ++k) {
       double before = 0.0;

@@ -46,8 +46,7 @@ double ImplicitMomentum::relax_line(int i, const std::vector<double>& diag, cons
   double* g = scratch;
   double* x = g + nj;
   // Forward elimination of  d_j x_j - lower_j x_(j-1) - upper_j x_(j+1) = rhs_j
-  // (the ratio form of cosim/common/tridiagonal.hpp, sub- and super-diagonal
-  // -lower and -upper).
+  // (the ratio form of cosim/common/tridiagonal.hpp).
   for (int j = 0; j < nj; ++j) {
     const int c = base + j;
     double s = r[c];
@@ -55,7 +54,7 @@ double ImplicitMomentum::relax_line(int i, const std::vector<double>& diag, cons
     if (i < ni - 1) s += to_minus_[m.xi_face(i + 1, j)] * d[c + nj];
     const double lower = j > 0 ? to_plus_[m.eta_face(i, j)] : 0.0;
     const double upper = j < nj - 1 ? to_minus_[m.eta_face(i, j + 1)] : 0.0;
-    ratio_row(-lower, diag[c], -upper, s, j > 0 ? g[j - 1] : 0.0, j > 0 ? x[j - 1] : 0.0, g[j], x[j]);
+    ratio_row(lower, diag[c], upper, s, j > 0 ? g[j - 1] : 0.0, j > 0 ? x[j - 1] : 0.0, g[j], x[j]);
   }
   double change = 0;
   for (int j = nj - 1; j >= 0; --j) {

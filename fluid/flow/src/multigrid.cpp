@@ -224,8 +224,7 @@ void Multigrid::apply(int level, const std::vector<double>& x, std::vector<doubl
 }
 
 // Thomas factors of the line systems diag x_k - lower_k x_(k-1) - upper_k x_(k+1)
-// (the ratio form of cosim/common/tridiagonal.hpp, sub- and super-diagonal
-// -lower and -upper): the operator is fixed for a whole pressure solve, so the
+// (the ratio form of cosim/common/tridiagonal.hpp): the operator is fixed for a whole pressure solve, so the
 // elimination chain is factored once per operator and every smoothing sweep
 // only multiplies and adds.
 void Multigrid::factor_lines(Level& L) {
@@ -236,8 +235,8 @@ void Multigrid::factor_lines(Level& L) {
   for (int i = 0; i < ni; ++i) {  // eta lines: cells (i, 0..nj-1), coupled through eta faces
     for (int j = 0; j < nj; ++j) {
       d[j] = L.diag[i * nj + j];
-      lo[j] = -(j > 0 ? L.aeta[i * (nj + 1) + j] : 0.0);
-      up[j] = -(j < nj - 1 ? L.aeta[i * (nj + 1) + j + 1] : 0.0);
+      lo[j] = j > 0 ? L.aeta[i * (nj + 1) + j] : 0.0;
+      up[j] = j < nj - 1 ? L.aeta[i * (nj + 1) + j + 1] : 0.0;
     }
     int o = i * nj;
     factor_ratio(nj, lo.data(), d.data(), up.data(), &L.j_inv[o], &L.j_low[o], &L.j_ratio[o]);
@@ -245,8 +244,8 @@ void Multigrid::factor_lines(Level& L) {
   for (int j = 0; j < nj; ++j) {  // xi lines: cells (0..ni-1, j), coupled through xi faces
     for (int i = 0; i < ni; ++i) {
       d[i] = L.diag[i * nj + j];
-      lo[i] = -(i > 0 ? L.axi[i * nj + j] : 0.0);
-      up[i] = -(i < ni - 1 ? L.axi[(i + 1) * nj + j] : 0.0);
+      lo[i] = i > 0 ? L.axi[i * nj + j] : 0.0;
+      up[i] = i < ni - 1 ? L.axi[(i + 1) * nj + j] : 0.0;
     }
     int o = j * ni;
     factor_ratio(ni, lo.data(), d.data(), up.data(), &L.i_inv[o], &L.i_low[o], &L.i_ratio[o]);

@@ -53,8 +53,8 @@ class Multigrid {
     std::vector<double> axi, aeta, diag;  // xi faces (ni+1)*nj, eta faces ni*(nj+1), cells
     std::vector<double> x, b, r;
     // Thomas factors of the eta lines (index i * nj + j) and the xi lines (j * ni + i),
-    // factor_ratio's (cosim/common/tridiagonal.hpp): 1 / beta_k, -lower_k / beta_k
-    // and the back-substitution ratios -upper_k / beta_k.
+    // factor_ratio's (cosim/common/tridiagonal.hpp): 1 / beta_k, lower_k / beta_k
+    // and the back-substitution ratios upper_k / beta_k.
     std::vector<double> j_inv, j_low, j_ratio, i_inv, i_low, i_ratio;
     // Transfer to the next coarser level: the parent of fine line i is i / 2, and
     // near_i[i] the parent line nearer to it on the other side (j likewise).

@@ -15,11 +15,14 @@
 //   twisted factorisation, van der Vorst, Parallel Comput. 5, 45, 1987: two
 //   independent dependency chains of half the length), or row by row by a
 //   caller that steps several systems together.
-// * The ratio form, row by row for callers that assemble each row as they go:
-//   beta_j = b_j - a_j g_(j-1), g_j = c_j / beta_j, y_j = (r_j - a_j y_(j-1)) /
-//   beta_j from the top (g, y = 0 before the first row), then x_j = y_j - g_j
-//   x_(j+1) from the bottom. factor_ratio keeps 1 / beta_j, a_j / beta_j and
-//   g_j of a matrix used for many right-hand sides: a multiply-add a row each way.
+// * The ratio form, row by row for callers that assemble each row as they go,
+//   written for the fluid's M-matrix rows d_j x_j - l_j x_(j-1) - u_j x_(j+1)
+//   = s_j (d = b, s = r, and l = -a, u = -c the couplings to the neighbours:
+//   no negations in the loops): beta_j = d_j - l_j g_(j-1), g_j = u_j /
+//   beta_j, y_j = (s_j + l_j y_(j-1)) / beta_j from the top (g, y = 0 before
+//   the first row), then x_j = y_j + g_j x_(j+1) from the bottom.
+//   factor_ratio keeps 1 / beta_j, l_j / beta_j and g_j of a matrix used for
+//   many right-hand sides: a multiply-add a row each way.
 //
 // Header-only: these are the inner loops of the line solvers, to be inlined.
 #pragma once
@@ -132,38 +135,38 @@ void solve_twisted_pair(TridiagonalLU<K>& s, int s_first, int s_last, Tridiagona
   }
 }
 
-// The ratio form's pivot of row j: beta_j = b_j - a_j g_(j-1).
-inline double ratio_pivot(double a, double b, double g_before) { return b - a * g_before; }
+// The ratio form's pivot of row j: beta_j = d_j - l_j g_(j-1).
+inline double ratio_pivot(double l, double d, double g_before) { return d - l * g_before; }
 
-// Row j of the ratio form's elimination: g_j = c_j / beta_j and
-// y_j = (r_j - a_j y_(j-1)) / beta_j from row j - 1's g and y.
-inline void ratio_row(double a, double b, double c, double r, double g_before, double y_before, double& g, double& y) {
-  const double pivot = ratio_pivot(a, b, g_before);
-  g = c / pivot;
-  y = (r - a * y_before) / pivot;
+// Row j of the ratio form's elimination: g_j = u_j / beta_j and
+// y_j = (s_j + l_j y_(j-1)) / beta_j from row j - 1's g and y.
+inline void ratio_row(double l, double d, double u, double s, double g_before, double y_before, double& g, double& y) {
+  const double pivot = ratio_pivot(l, d, g_before);
+  g = u / pivot;
+  y = (s + l * y_before) / pivot;
 }
 
-// The back substitution x_j = y_j - g_j x_(j+1).
-inline double ratio_back(double y, double g, double x_after) { return y - g * x_after; }
+// The back substitution x_j = y_j + g_j x_(j+1).
+inline double ratio_back(double y, double g, double x_after) { return y + g * x_after; }
 
 // The ratio form's factors of rows 0..n-1, for many right-hand sides: per row
-// 1 / beta_j, a_j / beta_j and g_j (a[0] multiplies a zero: the first row's
-// pivot is b_0).
-inline void factor_ratio(int n, const double* a, const double* b, const double* c, double* inv_pivot,
-                         double* a_over_pivot, double* g) {
+// 1 / beta_j, l_j / beta_j and g_j (l[0] multiplies a zero: the first row's
+// pivot is d_0).
+inline void factor_ratio(int n, const double* l, const double* d, const double* u, double* inv_pivot,
+                         double* l_over_pivot, double* g) {
   double g_before = 0.0;
   for (int j = 0; j < n; ++j) {
-    const double pivot = ratio_pivot(a[j], b[j], g_before);
+    const double pivot = ratio_pivot(l[j], d[j], g_before);
     inv_pivot[j] = 1.0 / pivot;
-    a_over_pivot[j] = a[j] * inv_pivot[j];
-    g[j] = g_before = c[j] / pivot;
+    l_over_pivot[j] = l[j] * inv_pivot[j];
+    g[j] = g_before = u[j] / pivot;
   }
 }
 
 // A right-hand side's row j with the factors of factor_ratio:
-// y_j = r_j / beta_j - (a_j / beta_j) y_(j-1).
-inline double factored_forward(double r, double inv_pivot, double a_over_pivot, double y_before) {
-  return r * inv_pivot - a_over_pivot * y_before;
+// y_j = s_j / beta_j + (l_j / beta_j) y_(j-1).
+inline double factored_forward(double s, double inv_pivot, double l_over_pivot, double y_before) {
+  return s * inv_pivot + l_over_pivot * y_before;
 }
 
 }  // namespace cosim
