@@ -15,14 +15,33 @@ void BandLU::resize(int n, int kl, int ku) {
   pivot_.assign(n, 0);
 }
 
+// LAPACKE's dgbtrf and dgbtrs scan their whole input for NaN on every call
+// (LAPACKE_dgb_nancheck); the _work calls do the same arithmetic without it.
+// The same errors come from the scans here instead: of the matrix and of its
+// factors (dgbtrs would scan those on every solve) once per factorisation,
+// and of the right-hand side (its length only) per solve.
+namespace {
+
+bool has_nan(const std::vector<double>& v) {
+  return std::any_of(v.begin(), v.end(), [](double x) { return std::isnan(x); });
+}
+
+}  // namespace
+
 bool BandLU::factor() {
-  const lapack_int info = LAPACKE_dgbtrf(LAPACK_COL_MAJOR, n_, n_, kl_, ku_, ab_.data(), ld_, pivot_.data());
+  if (has_nan(ab_)) throw std::logic_error("BandLU: the matrix to factor has a NaN entry");
+  const lapack_int info = LAPACKE_dgbtrf_work(LAPACK_COL_MAJOR, n_, n_, kl_, ku_, ab_.data(), ld_, pivot_.data());
   if (info < 0) throw std::logic_error("BandLU: LAPACKE_dgbtrf rejected argument " + std::to_string(-info));
-  return info == 0;  // info > 0: U(info, info) is exactly zero
+  if (info > 0) return false;  // U(info, info) is exactly zero
+  if (has_nan(ab_)) throw std::logic_error("BandLU: the factors have a NaN entry (the matrix an infinite one)");
+  return true;
 }
 
 void BandLU::solve(double* b) const {
-  const lapack_int info = LAPACKE_dgbtrs(LAPACK_COL_MAJOR, 'N', n_, kl_, ku_, 1, ab_.data(), ld_, pivot_.data(), b, n_);
+  for (int k = 0; k < n_; ++k)
+    if (std::isnan(b[k])) throw std::logic_error("BandLU: the right-hand side is NaN at row " + std::to_string(k));
+  const lapack_int info =
+      LAPACKE_dgbtrs_work(LAPACK_COL_MAJOR, 'N', n_, kl_, ku_, 1, ab_.data(), ld_, pivot_.data(), b, n_);
   if (info != 0) throw std::logic_error("BandLU: LAPACKE_dgbtrs rejected argument " + std::to_string(-info));
 }
 
@@ -82,7 +101,7 @@ CoarseLines CoarseLines::rows(int nj, int spacing) {
 // equations (fine row 1), which reach the positions of coarse row 1 only.
 void CoarseCorrection::galerkin_product(const StructuredGrid& g, const std::vector<double>& jacobian) {
   const int Nj = cj_.cells();
-  const std::size_t H = static_cast<std::size_t>(Nj + 1);
+  const std::size_t H = static_cast<std::size_t>(Nj) + 1;
   semi_.assign(static_cast<std::size_t>(ni_ + 1) * H * 40, 0.0);
   auto axis = [&](int i) { return i == 0 || i == ni_; };
   for (int i = 0; i <= ni_; ++i)
@@ -209,7 +228,7 @@ bool CoarseCorrection::build(const StructuredGrid& g, const std::vector<double>&
 double CoarseCorrection::solve(const std::vector<double>& rx, const std::vector<double>& ry) {
   if (!ready_) return 0.0;
   const int Ni = ci_.cells(), Nj = cj_.cells();
-  const std::size_t J1 = static_cast<std::size_t>(nj_ + 1), H = static_cast<std::size_t>(Nj + 1);
+  const std::size_t J1 = static_cast<std::size_t>(nj_) + 1, H = static_cast<std::size_t>(Nj) + 1;
   // Restriction P^T (-R): along the rows of each column (row 1 to the control
   // equations), then across the columns.
   std::fill(half_x_.begin(), half_x_.end(), 0.0);
@@ -259,7 +278,7 @@ double CoarseCorrection::solve(const std::vector<double>& rx, const std::vector<
 void CoarseCorrection::add_to(StructuredGrid& g, std::vector<double>& p, std::vector<double>& q, double scale) {
   if (!ready_) return;
   const int Ni = ci_.cells(), Nj = cj_.cells();
-  const std::size_t H = static_cast<std::size_t>(Nj + 1);
+  const std::size_t H = static_cast<std::size_t>(Nj) + 1;
   // Prolongation: across the columns, then along the rows of each column.
   for (int i = 0; i <= ni_; ++i) {
     const int I0 = ci_.left[i], I1 = std::min(I0 + 1, Ni);
