@@ -3,9 +3,11 @@
 // exact (Stokes 1851; Schlichting, Boundary-Layer Theory, ch. 5):
 //   u(y, t) = U exp(-k y) cos(w t - k y),   k = sqrt(w / (2 nu)),   v = 0, p = 0,
 // a shear wave that tests the time discretisation of the unsteady viscous
-// term with nothing else in the way. Channel of 4 x 64 cells, 0 <= y <= 9 / k;
-// the side and top faces carry the exact velocity. From the exact state at
-// t = 0, one period in N equal steps.
+// term with nothing else in the way. Channel of 4 x 64 cells, 0 <= y <= H = 9 / k,
+// 50 H long; the side and top faces carry the exact velocity. (The length keeps
+// the two ends' viscous pull on the cells, nu / dx^2, far below omega: a short
+// channel holds every cell near the exact wave and hides the scheme's error.)
+// From the exact state at t = 0, one period in N equal steps.
 #include "cosim/flow/ale_solver.hpp"
 #include "test_grids.hpp"
 
@@ -18,6 +20,7 @@ namespace {
 
 constexpr double kU = 1.0, kOmega = 2 * M_PI, kNu = 0.01;
 const double kWave = std::sqrt(kOmega / (2 * kNu));
+const double kChannelLength = 50.0;  // [H]
 
 double exact(double y, double t) { return kU * std::exp(-kWave * y) * std::cos(kOmega * t - kWave * y); }
 
@@ -34,7 +37,7 @@ Result oscillating_plate(TimeScheme scheme, int steps) {
   props.implicit_tolerance = 1e-13;
   props.pressure.tolerance = 1e-12;
   const double H = 9.0 / kWave;
-  AleFlowSolver s(testing::rectangle(4, 64, 0.0, 0.1, 0.0, H), Geometry::Planar, props);
+  AleFlowSolver s(testing::rectangle(4, 64, 0.0, kChannelLength * H, 0.0, H), Geometry::Planar, props);
   Boundaries& bc = s.boundaries();
   bc[Side::South].kind = BoundaryKind::Wall;
   for (Side side : {Side::West, Side::East, Side::North}) bc[side].kind = BoundaryKind::FarField;
@@ -81,8 +84,8 @@ double observed_order(TimeScheme scheme, int steps) {
 
 TEST(StokesOscillatingPlate, Bdf2SecondOrderInTime) {
   EXPECT_GE(observed_order(TimeScheme::Bdf2, 32), 1.8);
-  // The wave itself: 64 steps per period with BDF2 are within 1 % of U of the exact profile.
-  EXPECT_LT(oscillating_plate(TimeScheme::Bdf2, 64).error, 1e-2);
+  // The wave itself: 64 steps per period with BDF2 are within 0.2 % of U of the exact profile (8.1e-4).
+  EXPECT_LT(oscillating_plate(TimeScheme::Bdf2, 64).error, 2e-3);
 }
 
 TEST(StokesOscillatingPlate, EulerFirstOrderInTime) {
