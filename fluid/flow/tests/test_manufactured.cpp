@@ -22,6 +22,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 namespace cosim::flow {
 namespace {
@@ -205,20 +206,21 @@ TEST(ManufacturedSolution, CurvedMovingAxisymmetricGridImplicitPredictorCfl2) {
 // gradient of p): O(dt) on a skewed grid when the face gradient is the compact
 // normal difference only, O(dt h^2) with the non-orthogonal part implicit.
 TEST(ManufacturedSolution, Bdf2SteadyStateDependsOnTheStepOnlyThroughRhieChow) {
-  RunOptions o{Predictor::Implicit, 1.0, TimeScheme::Bdf2};
-  o.moving = false, o.t_end = 4.0;
-  Errors lagged_a = run(16, o);
-  o.cfl = 8.0;
-  Errors lagged_b = run(16, o);
+  // The steady runs at CFL 1 and 8, with or without the non-orthogonal term.
+  auto at_cfl_1_and_8 = [](bool nonorthogonal) {
+    RunOptions o{Predictor::Implicit, 1.0, TimeScheme::Bdf2};
+    o.moving = false, o.t_end = 4.0, o.nonorthogonal = nonorthogonal;
+    Errors at_1 = run(16, o);
+    o.cfl = 8.0;
+    return std::pair{at_1, run(16, o)};
+  };
+  const auto [lagged_a, lagged_b] = at_cfl_1_and_8(false);
   Errors lagged = difference(lagged_a, lagged_b);
   std::printf(
       "MMS steady, BDF2 without the non-orthogonal pressure term, CFL 1 and 8: velocity difference %.3e, "
       "pressure %.3e\n",
       lagged.u, lagged.p);
-  o.cfl = 1.0, o.nonorthogonal = true;
-  Errors a = run(16, o);
-  o.cfl = 8.0;
-  Errors b = run(16, o);
+  const auto [a, b] = at_cfl_1_and_8(true);
   Errors d = difference(a, b);
   std::printf(
       "MMS steady, BDF2 at CFL 1 and 8: velocity L2 errors %.4e %.4e, difference %.3e; pressure %.4e %.4e, "
