@@ -62,7 +62,9 @@ ImplicitSettings parse_implicit(const Config& c) {
   s.relative_tolerance = c.real_or("relative_tolerance", s.relative_tolerance, Bounds::non_negative());
   s.absolute_tolerance = c.real_or("absolute_tolerance_pa", s.absolute_tolerance, Bounds::non_negative());
   s.stop_at_max = c.string_or("on_max_iterations", "stop", {"stop", "warn"}) == "stop";
-  s.extrapolation_order = static_cast<int>(c.integer_or("extrapolation_order", s.extrapolation_order, 0, 1));
+  s.extrapolation_order = static_cast<int>(c.integer_or("extrapolation_order", s.extrapolation_order, 0, 2));
+  s.extrapolate_from_accepted =
+      c.string_or("extrapolation_base", "fluid_loads", {"fluid_loads", "accepted_loads"}) == "accepted_loads";
   s.linear_loads = c.string_or("load_interpolation", "constant", {"constant", "linear"}) == "linear";
   Config a = c.optional_section("acceleration");
   s.acceleration.type = a.string_or("type", s.acceleration.type, {"constant", "aitken", "iqn-ils"});

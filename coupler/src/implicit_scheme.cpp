@@ -34,7 +34,7 @@ class ImplicitFluid : public FluidStrategy {
   explicit ImplicitFluid(const ImplicitSettings& settings)
       : settings_(settings),
         measure_(settings),
-        extrapolation_(settings.extrapolation_order),
+        extrapolation_(settings.extrapolation_order, settings.extrapolate_from_accepted),
         acceleration_(make_acceleration(settings.acceleration)) {}
 
   const char* scheme() const override { return "implicit"; }
@@ -67,7 +67,10 @@ class ImplicitFluid : public FluidStrategy {
     const Eigen::VectorXd input = to_vector(x), output = to_vector(x_tilde);
     ConvergenceMeasure::Result result = measure_.measure(input, output, w.iteration, w.step, w.t);
     last_residual_ = result.rms;
-    if (result.verdict != ConvergenceMeasure::Verdict::Continue) return false;
+    if (result.verdict != ConvergenceMeasure::Verdict::Continue) {
+      accepted_ = x;
+      return false;
+    }
     Eigen::VectorXd next = acceleration_->next(input, output);
     x.assign(next.data(), next.data() + next.size());
     return true;
@@ -76,7 +79,7 @@ class ImplicitFluid : public FluidStrategy {
   void close(const TimeWindow& w, const std::vector<double>& dp) override {
     acceleration_->end_step();
     last_iterations_ = w.iteration + 1;
-    extrapolation_.window_closed(dp, w.dt);
+    extrapolation_.window_closed(dp, w.dt, accepted_);
   }
 
   void add_progress(ProgressValues& values, const TimeWindow&) const override {
@@ -105,6 +108,7 @@ class ImplicitFluid : public FluidStrategy {
   std::unique_ptr<IterationRecord> record_;
   long last_iterations_ = 0;    // of the last closed window
   double last_residual_ = 0.0;  // [Pa] RMS of its last residual
+  std::vector<double> accepted_;  // [Pa] the iterate this window accepted (the structure's loads)
 };
 
 class ImplicitStructure : public StructureStrategy {

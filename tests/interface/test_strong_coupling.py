@@ -124,18 +124,21 @@ class Implicit(unittest.TestCase):
     def test_extrapolated_first_iterate_saves_iterations(self):
         # coupling.implicit.extrapolation_order 1 starts each step from the loads
         # extrapolated linearly: the same converged solution, fewer iterations.
+        # Order 2 and the "accepted_loads" base change only the first iterate:
+        # the same converged solution too.
         means = {}
-        for order in (0, 1):
+        for order, base in ((0, "fluid_loads"), (1, "fluid_loads"), (2, "fluid_loads"), (1, "accepted_loads")):
             c, m_a, K = case(10, 0.01, "implicit", {"type": "constant", "relaxation": 0.05})
             c["coupling"]["implicit"]["extrapolation_order"] = order
+            c["coupling"]["implicit"]["extrapolation_base"] = base
             run = harness.run_case(self, c)
             self.assertEqual(run.returncode, 0, run.stderr)
             y = run.read("structure", "/interface/payload_position")
             exact = implicit_recurrence(m_a, K, 0.01, 100)
-            self.assertLess(np.max(np.abs(y - exact)), 1e-8 * np.max(np.abs(exact)), order)
-            means[order] = float(np.mean(run.read("fluid", "/coupling/iterations")[1:]))
-        print("mean iterations per step, extrapolation order 0 and 1:", means)
-        self.assertLess(means[1], means[0])
+            self.assertLess(np.max(np.abs(y - exact)), 1e-8 * np.max(np.abs(exact)), (order, base))
+            means[(order, base)] = float(np.mean(run.read("fluid", "/coupling/iterations")[1:]))
+        print("mean iterations per step by extrapolation order and base:", means)
+        self.assertLess(means[(1, "fluid_loads")], means[(0, "fluid_loads")])
 
 
 class AddedMassStabilisation(unittest.TestCase):

@@ -17,7 +17,11 @@ struct ImplicitSettings {
   double absolute_tolerance = 1e-8;   // coupling.implicit.absolute_tolerance_pa [Pa]: RMS of r
   bool stop_at_max = true;            // coupling.implicit.on_max_iterations: "stop" | "warn"
   int extrapolation_order = 0;        // coupling.implicit.extrapolation_order: first iterate of a step,
-                                      // 0 = the last step's loads, 1 = linear from the last two
+                                      // 0 = the last step's loads, 1 = linear from the last two,
+                                      // 2 = quadratic from the last three
+  bool extrapolate_from_accepted = false;  // coupling.implicit.extrapolation_base: "fluid_loads" (false) |
+                                           // "accepted_loads" (true): the line through the fluid's loads,
+                                           // or the same slope from the last window's accepted iterate
   AccelerationSettings acceleration;  // coupling.implicit.acceleration.{type, relaxation, reuse_steps, filter_epsilon}
   // coupling.implicit.load_interpolation: the loads the structure sees within
   // a window, "constant" (the iterate's loads at t_n+1 over the whole window)
