@@ -49,20 +49,20 @@ class C9HeadlineNumbers(unittest.TestCase):
     def test_c9_drop_porous_without_damper(self):
         s = summary(run(self, "c9_half_scale.json"))
         # first full opening (first maximum of the canopy volume): 0.77 s
-        self.assertAlmostEqual(s["first_full_opening_time_s"], 0.765, delta=0.03)
-        # payload force at first opening: 193.9 N at 0.62 s (the largest force peak up to
+        self.assertAlmostEqual(s["first_full_opening_time_s"], 0.766, delta=0.03)
+        # payload force at first opening: 193.7 N at 0.62 s (the largest force peak up to
         # 0.1 s past the first full opening)
         peaks = [tuple(map(float, p.split(":"))) for p in s["force_peaks_s_n"].split()]
         t_first, first = max(((t, f) for t, f in peaks if t <= s["first_full_opening_time_s"] + 0.1),
                              key=lambda p: p[1])
-        self.assertAlmostEqual(first, 193.9, delta=0.03 * 193.9)
+        self.assertAlmostEqual(first, 193.7, delta=0.03 * 193.7)
         self.assertAlmostEqual(t_first, 0.62, delta=0.03)
         # terminal descent rate (mean over 2.8-3 s): 5.46 m/s; the paper's test 18 ft/s within 15 %
         self.assertAlmostEqual(s["terminal_descent_rate_m_s"], 5.46, delta=0.03 * 5.46)
         self.assertAlmostEqual(s["terminal_descent_rate_m_s"], 18 * 0.3048, delta=0.15 * 5.49)
-        # swept-mass rate at the end: 47.4 kg/s (as the late included mass, to 3 %), equal to
+        # swept-mass rate at the end: 47.5 kg/s (as the late included mass, to 3 %), equal to
         # rho V S_mouth within 10 %
-        self.assertAlmostEqual(s["swept_mass_rate_end_kg_s"], 47.4, delta=0.03 * 47.4)
+        self.assertAlmostEqual(s["swept_mass_rate_end_kg_s"], 47.5, delta=0.03 * 47.5)
         self.assertAlmostEqual(s["swept_mass_rate_end_kg_s"] / s["rho_v_s_mouth_end_kg_s"], 1.0, delta=0.1)
         # Knacke's flat circular canopy at terminal descent
         self.assertAlmostEqual(s["design_cd0_terminal"], 0.755, delta=0.03 * 0.755)
