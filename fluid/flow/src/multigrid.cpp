@@ -19,10 +19,12 @@ namespace cosim::flow {
 // number of threads; only the CG's dot products (dot()) sum in another order
 // on more than one thread.
 
+// Only the linked cells: the others' terms stay the zero set_links gave them.
 void Multigrid::Level::gather_links(const std::vector<double>& x) {
-  const int n = ni * nj;
+  const int n = static_cast<int>(linked_cells.size());
 #pragma omp for schedule(static)
-  for (int c = 0; c < n; ++c) {
+  for (int k = 0; k < n; ++k) {
+    const int c = linked_cells[k];
     double s = 0.0;
     for (int l = link_start[c]; l < link_start[c + 1]; ++l) s += link_k[l] * x[link_cell[l]];
     link_rhs[c] = s;
@@ -57,7 +59,7 @@ double Multigrid::Level::link_diag(int c) const {
 // Links merged per cell pair, stored both ways by cell.
 void Multigrid::set_links(Level& L, const std::vector<PressureLink>& links) {
   const int n = L.ni * L.nj;
-  L.link_start.assign(n + 1, 0), L.link_cell.clear(), L.link_k.clear(), L.link_rhs.clear();
+  L.link_start.assign(n + 1, 0), L.link_cell.clear(), L.link_k.clear(), L.link_rhs.clear(), L.linked_cells.clear();
   std::vector<std::vector<std::pair<int, double>>> by_cell(n);
   for (const PressureLink& l : links) {
     if (l.a == l.b) continue;
@@ -72,6 +74,7 @@ void Multigrid::set_links(Level& L, const std::vector<PressureLink>& links) {
   for (int c = 0; c < n; ++c) {
     for (const auto& p : by_cell[c]) L.link_cell.push_back(p.first), L.link_k.push_back(p.second);
     L.link_start[c + 1] = static_cast<int>(L.link_cell.size());
+    if (!by_cell[c].empty()) L.linked_cells.push_back(c);
   }
   if (L.has_links()) L.link_rhs.assign(n, 0.0);
 }
@@ -285,10 +288,13 @@ void Multigrid::line_j_pair(Level& L, int i, int k) {
   const double *ai = L.axi.data() + oi, *ak = L.axi.data() + ok;
   const double *inv_i = &L.j_inv[oi], *low_i = &L.j_low[oi], *ratio_i = &L.j_ratio[oi];
   const double *inv_k = &L.j_inv[ok], *low_k = &L.j_low[ok], *ratio_k = &L.j_ratio[ok];
+  const double* links_i = L.has_links() ? L.link_rhs.data() + oi : nullptr;
+  const double* links_k = L.has_links() ? L.link_rhs.data() + ok : nullptr;
   double yi = 0, yk = 0;
   for (int j = 0; j < nj; ++j) {
     double si = bi[j] + ai[j] * xi[j - nj] + ai[j + nj] * xi[j + nj];
     double sk = bk[j] + ak[j] * xk[j - nj] + ak[j + nj] * xk[j + nj];
+    if (links_i) si += links_i[j], sk += links_k[j];
     yi = factored_forward(si, inv_i[j], low_i[j], yi), yk = factored_forward(sk, inv_k[j], low_k[j], yk);
     xi[j] = yi, xk[j] = yk;
   }
@@ -325,12 +331,14 @@ void Multigrid::line_i_pair(Level& L, int j, int k) {
   const double* b = L.b.data();
   const double *inv_j = &L.i_inv[j * ni], *low_j = &L.i_low[j * ni], *ratio_j = &L.i_ratio[j * ni];
   const double *inv_k = &L.i_inv[k * ni], *low_k = &L.i_low[k * ni], *ratio_k = &L.i_ratio[k * ni];
+  const double* links = L.has_links() ? L.link_rhs.data() : nullptr;
   double yj = 0, yk = 0;
   for (int i = 0; i < ni; ++i) {
     const int cj = i * nj + j, ck = i * nj + k;
     const double* a = L.aeta.data() + i * (nj + 1);
     double sj = b[cj] + a[j] * x[cj - 1] + a[j + 1] * x[cj + 1];
     double sk = b[ck] + a[k] * x[ck - 1] + a[k + 1] * x[ck + 1];
+    if (links) sj += links[cj], sk += links[ck];
     yj = factored_forward(sj, inv_j[i], low_j[i], yj), yk = factored_forward(sk, inv_k[i], low_k[i], yk);
     x[cj] = yj, x[ck] = yk;
   }
@@ -340,19 +348,13 @@ void Multigrid::line_i_pair(Level& L, int j, int k) {
   }
 }
 
-// The lines of one colour (`count` lines in all), shared out among the
-// threads. With links: their terms from the iterate before the colour, every
-// line alone; without, the colour's items (pairs and single lines).
+// The lines of one colour, its items (pairs and single lines), shared out
+// among the threads. With links, their terms are gathered first from the
+// iterate before the colour, so that the lines of the colour stay independent.
 template <class Single, class Pair>
-static void colour_lines(Multigrid::Level& L, int count, int colour, const std::vector<std::array<int, 2>>& items,
+static void colour_lines(Multigrid::Level& L, const std::vector<std::array<int, 2>>& items,
                          Single single, Pair pair) {
-  if (L.has_links()) {
-    L.gather_links(L.x);
-    const int lines = (count - colour + 1) / 2;
-#pragma omp for schedule(static)
-    for (int n = 0; n < lines; ++n) single(colour + 2 * n);
-    return;
-  }
+  if (L.has_links()) L.gather_links(L.x);
   const int n_items = static_cast<int>(items.size());
 #pragma omp for schedule(static)
   for (int n = 0; n < n_items; ++n) {
@@ -364,12 +366,12 @@ static void colour_lines(Multigrid::Level& L, int count, int colour, const std::
 
 void Multigrid::eta_lines(Level& L, int colour) {
   colour_lines(
-      L, L.ni, colour, L.eta_items[colour], [&](int i) { line_j(L, i); }, [&](int i, int k) { line_j_pair(L, i, k); });
+      L, L.eta_items[colour], [&](int i) { line_j(L, i); }, [&](int i, int k) { line_j_pair(L, i, k); });
 }
 
 void Multigrid::xi_lines(Level& L, int colour) {
   colour_lines(
-      L, L.nj, colour, L.xi_items[colour], [&](int j) { line_i(L, j); }, [&](int j, int k) { line_i_pair(L, j, k); });
+      L, L.xi_items[colour], [&](int j) { line_i(L, j); }, [&](int j, int k) { line_i_pair(L, j, k); });
 }
 
 // Zebra line Gauss-Seidel: eta lines (even, odd colour), then xi lines; the

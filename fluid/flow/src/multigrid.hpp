@@ -64,6 +64,7 @@ class Multigrid {
     // Links by cell (compressed rows: partners of cell c are link_cell[link_start[c] .. link_start[c+1]]).
     std::vector<int> link_start, link_cell;
     std::vector<double> link_k, link_rhs;
+    std::vector<int> linked_cells;  // the cells with at least one link, in index order
     bool has_links() const { return !link_cell.empty(); }
     double link_diag(int c) const;
     // The sum of k x_partner into link_rhs.
