@@ -65,7 +65,12 @@ ImplicitSettings parse_implicit(const Config& c) {
   s.extrapolation_order = static_cast<int>(c.integer_or("extrapolation_order", s.extrapolation_order, 0, 2));
   s.extrapolate_from_accepted =
       c.string_or("extrapolation_base", "fluid_loads", {"fluid_loads", "accepted_loads"}) == "accepted_loads";
-  s.linear_loads = c.string_or("load_interpolation", "constant", {"constant", "linear"}) == "linear";
+  const std::string profile = c.string_or("load_interpolation", "constant", {"constant", "linear", "blend"});
+  s.linear_loads = profile == "linear";
+  if (profile == "blend") s.end_load_weight = c.real_or("load_blend_weight", 0.5, Bounds::closed(0.5, 1.0));
+  else if (c.has("load_blend_weight"))
+    throw c.error("load_blend_weight", "is used only with load_interpolation \"blend\" (this case has \"" + profile +
+                                           "\")");
   Config a = c.optional_section("acceleration");
   s.acceleration.type = a.string_or("type", s.acceleration.type, {"constant", "aitken", "iqn-ils"});
   s.acceleration.relaxation = a.real_or("relaxation", s.acceleration.relaxation, {0.0, 2.0, true, false});

@@ -5,7 +5,8 @@
 namespace cosim {
 
 LoadInterpolation::LoadInterpolation(const CouplingSettings& settings)
-    : linear_(settings.scheme == "implicit" && settings.implicit.linear_loads) {}
+    : linear_(settings.scheme == "implicit" && settings.implicit.linear_loads),
+      end_weight_(settings.scheme == "implicit" ? settings.implicit.end_load_weight : 1.0) {}
 
 void LoadInterpolation::check(const StructureAdapter& solver) const {
   if (linear_ && !solver.can_interpolate_loads())
@@ -15,18 +16,23 @@ void LoadInterpolation::check(const StructureAdapter& solver) const {
 }
 
 InterfaceLoads LoadInterpolation::window_loads(InterfaceLoads at_end) {
-  if (!linear_) return at_end;
+  if (!linear_ && !blended()) return at_end;
   last_ = at_end.dp;
-  at_end.dp_start = start_;
+  if (linear_) {
+    at_end.dp_start = start_;
+  } else if (start_.size() == at_end.dp.size()) {  // the first window holds its loads
+    for (std::size_t i = 0; i < at_end.dp.size(); ++i)
+      at_end.dp[i] = end_weight_ * at_end.dp[i] + (1.0 - end_weight_) * start_[i];
+  }
   return at_end;
 }
 
 void LoadInterpolation::window_closed() {
-  if (linear_) start_ = last_;
+  if (linear_ || blended()) start_ = last_;
 }
 
 void LoadInterpolation::archive(StateArchive& a) {
-  if (!linear_) return;
+  if (!linear_ && !blended()) return;
   auto s = a.scope("load_interpolation");
   a.field("window_start_dp_pa", start_);
 }

@@ -10,6 +10,10 @@
 // dp_n and holds its loads. Against a fluid's added mass mu per area the
 // converged steps are stable only for mu <= 3 m (m the structure's mass per
 // area; docs/coupling.md, "Stability"): not for a parachute's cloth.
+// "blend" holds w dp_n+1 + (1 - w) dp_n over the window instead: the same
+// impulse as the trapezoidal rule at w = 1/2, stable at every mu for
+// w >= 1/2, second order at w = 1/2 and first order otherwise with an error
+// 2w - 1 times the held loads'.
 #pragma once
 
 #include "cosim/common/state_archive.hpp"
@@ -26,10 +30,12 @@ class LoadInterpolation {
   // Linear only with coupling.scheme "implicit" (explicit loads are at t_n).
   explicit LoadInterpolation(const CouplingSettings& settings);
   bool linear() const { return linear_; }
+  bool blended() const { return end_weight_ < 1.0; }
   // Throws CouplingError when linear and the structure cannot follow a load linear in time.
   void check(const StructureAdapter& solver) const;
   // The loads of this iterate (the loads at t_n+1), with the window's start
-  // loads when linear; remembers them as the window's possible last iterate.
+  // loads when linear, blended with them when "blend"; remembers the
+  // iterate's own loads as the window's possible last iterate.
   InterfaceLoads window_loads(InterfaceLoads at_end);
   // The window has converged: its last iterate's loads start the next window.
   void window_closed();
@@ -39,6 +45,7 @@ class LoadInterpolation {
 
  private:
   bool linear_;
+  double end_weight_;          // w of "blend"; 1 otherwise
   std::vector<double> start_;  // loads at the open window's start t_n [Pa]; empty before the first window closes
   std::vector<double> last_;   // loads of the window's last iterate [Pa]
 };

@@ -78,6 +78,19 @@ TEST(CouplingSettings, LoadInterpolationIsConstantOrLinear) {
   EXPECT_EQ(error_path(R"({"implicit": {"load_interpolation": 1}})"), "coupling.implicit.load_interpolation");
 }
 
+TEST(CouplingSettings, LoadBlendWeightIsHalfToOneAndOnlyWithBlend) {
+  EXPECT_EQ(parse(R"({"implicit": {"load_interpolation": "constant"}})").implicit.end_load_weight, 1.0);
+  EXPECT_EQ(parse(R"({"implicit": {"load_interpolation": "blend"}})").implicit.end_load_weight, 0.5);
+  EXPECT_EQ(parse(R"({"implicit": {"load_interpolation": "blend", "load_blend_weight": 0.6}})").implicit.end_load_weight,
+            0.6);
+  EXPECT_FALSE(parse(R"({"implicit": {"load_interpolation": "blend"}})").implicit.linear_loads);
+  EXPECT_EQ(error_path(R"({"implicit": {"load_interpolation": "blend", "load_blend_weight": 0.4}})"),
+            "coupling.implicit.load_blend_weight");
+  EXPECT_EQ(error_path(R"({"implicit": {"load_interpolation": "blend", "load_blend_weight": 1.1}})"),
+            "coupling.implicit.load_blend_weight");
+  EXPECT_EQ(error_path(R"({"implicit": {"load_blend_weight": 0.6}})"), "coupling.implicit.load_blend_weight");
+}
+
 TEST(CouplingSettings, SpinWaitPerSide) {
   const CouplingSettings s = parse(R"({"spin_wait_s": {"fluid": 0.02}})");
   EXPECT_DOUBLE_EQ(s.spin_wait_fluid, 0.02);

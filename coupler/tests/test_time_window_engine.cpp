@@ -12,7 +12,10 @@
 // y_n-1)/dt^2, as a fluid moving its boundary by the structure's positions
 // does, the linear loads' converged steps grow as the root of
 //     (6 + r) l^2 + 4 r l + r = 0,   r = A mu / m
-// (unstable for r > 3), the held loads' decay as l = -r/(2 + r).
+// (unstable for r > 3), the held loads' decay as l = -r/(2 + r); the blended
+// loads (w dp_n+1 + (1 - w) dp_n held) are second order at w = 1/2, first
+// order at w > 1/2 with 2w - 1 times the held loads' error, and stable on the
+// added mass at any r.
 #include "cosim/coupler/coupling_scheme.hpp"
 #include "test_support.hpp"
 
@@ -20,6 +23,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -188,8 +192,9 @@ TEST(TimeWindowEngine, ImplicitConvergesToTheMonolithicStep) {
 namespace {
 
 // Tolerances near round-off: of the loads and of y amplified by mu/dt^2 on the added mass.
-CouplingSettings implicit_settings(bool linear, double tolerance = 1e-13) {
+CouplingSettings implicit_settings(bool linear, double tolerance = 1e-13, double end_load_weight = 1.0) {
   CouplingSettings coupling;
+  coupling.implicit.end_load_weight = end_load_weight;
   coupling.scheme = "implicit";
   coupling.implicit.relative_tolerance = tolerance;
   coupling.implicit.absolute_tolerance = tolerance;
@@ -233,4 +238,40 @@ TEST(TimeWindowEngine, LinearLoadsOnADisplacementDrivenAddedMassGrowAsTheirRoot)
   EXPECT_NEAR(ratio(linear.y, 57), root, 0.01);
   const double omega = std::sqrt(kArea * kStiffness / (kMass + r * kMass));  // the spring with the added mass
   EXPECT_NEAR(held.y.back(), kV0 / omega * std::sin(omega * 0.06), 1e-4);
+}
+
+TEST(TimeWindowEngine, BlendedLoadsAreSecondOrderAtHalfWeight) {
+  const double omega = std::sqrt(kArea * kStiffness / kMass), t_end = 1.0;
+  const double exact = kV0 / omega * std::sin(omega * t_end);
+  double e_half[3], e_three_quarters[3], e_held[3];
+  for (int i = 0; i < 3; ++i) {
+    const RunSettings run = test_support::run_settings(t_end, 0.02 / (1 << i));
+    e_half[i] = std::abs(couple(implicit_settings(false, 1e-13, 0.5), run, true).y.back() - exact);
+    e_three_quarters[i] = std::abs(couple(implicit_settings(false, 1e-13, 0.75), run, true).y.back() - exact);
+    e_held[i] = std::abs(couple(implicit_settings(false), run, true).y.back() - exact);
+  }
+  std::printf("spring, y(1 s) error at dt = 0.02, 0.01, 0.005 s: blend 1/2 %.3e %.3e %.3e, blend 3/4 %.3e %.3e %.3e\n",
+              e_half[0], e_half[1], e_half[2], e_three_quarters[0], e_three_quarters[1], e_three_quarters[2]);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NEAR(std::log2(e_half[i] / e_half[i + 1]), 2.0, 0.15) << i;
+    EXPECT_NEAR(std::log2(e_three_quarters[i] / e_three_quarters[i + 1]), 1.0, 0.15) << i;
+  }
+  EXPECT_NEAR(e_three_quarters[2] / e_held[2], 0.5, 0.05);  // 2w - 1 of the held loads' first-order error
+}
+
+TEST(TimeWindowEngine, BlendedLoadsOnADisplacementDrivenAddedMassStayOnTheSpring) {
+  for (const double r : {5.0, 40.0}) {
+    const double mu = r * kMass / kArea, dt = 0.001;
+    const Coupled blend = couple(implicit_settings(false, 1e-8, 0.5), test_support::run_settings(0.06, dt), true, mu);
+    ASSERT_EQ(blend.y.size(), 60u);
+    // The spring with the added mass, as the held loads follow it (above), at every step: where the
+    // linear loads' odd-even mode grows 1.52 times a step at r = 5, the blended loads' does not.
+    const double omega = std::sqrt(kArea * kStiffness / (kMass + r * kMass));
+    double worst = 0.0;
+    for (std::size_t n = 0; n < blend.y.size(); ++n)
+      worst = std::max(worst, std::abs(blend.y[n] - kV0 / omega * std::sin(omega * dt * static_cast<double>(n + 1))));
+    std::printf("added mass r = %.0f: blended loads' largest departure from the spring with its added mass %.3e m\n", r,
+                worst);
+    EXPECT_LT(worst, 1e-4) << r;
+  }
 }

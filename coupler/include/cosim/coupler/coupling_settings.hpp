@@ -24,10 +24,12 @@ struct ImplicitSettings {
                                            // or the same slope from the last window's accepted iterate
   AccelerationSettings acceleration;  // coupling.implicit.acceleration.{type, relaxation, reuse_steps, filter_epsilon}
   // coupling.implicit.load_interpolation: the loads the structure sees within
-  // a window, "constant" (the iterate's loads at t_n+1 over the whole window)
-  // or "linear" (from the last window's converged loads at t_n to the iterate's
-  // at t_n+1: trapezoidal in time, docs/coupling.md).
+  // a window, "constant" (the iterate's loads at t_n+1 over the whole window),
+  // "linear" (from the last window's converged loads at t_n to the iterate's
+  // at t_n+1: trapezoidal in time) or "blend" (held over the window at
+  // w dp_n+1 + (1 - w) dp_n, w = end_load_weight; docs/coupling.md).
   bool linear_loads = false;
+  double end_load_weight = 1.0;  // coupling.implicit.load_blend_weight [-], in [0.5, 1]; 1 unless "blend"
 };
 
 // coupling.added_mass: added-mass stabilisation of the explicit scheme.
