@@ -94,8 +94,7 @@ ImplicitSolveReport ImplicitMomentum::solve(const std::vector<double>& ru, const
   // maximum does not depend on the order it is taken in).
   std::array<double, 2> sweep_u{}, sweep_v{};
   const int threads = std::min(2, compute_threads());
-#pragma omp parallel num_threads(threads) if (threads > 1)
-  {
+  run_parallel(threads, [&] {
     const bool both = omp_get_num_threads() == 1;
     const bool takes_u = both || omp_get_thread_num() == 0, takes_v = both || omp_get_thread_num() == 1;
     for (;;) {
@@ -110,7 +109,7 @@ ImplicitSolveReport ImplicitMomentum::solve(const std::vector<double>& ru, const
       report.sweeps = sweeps, report.change = relative;
       if (relative <= tolerance || sweeps >= max_sweeps) break;
     }
-  }
+  });
   return report;
 }
 

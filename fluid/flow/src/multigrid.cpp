@@ -91,8 +91,7 @@ void Multigrid::add_links(const Level& L, const std::vector<double>& x, std::vec
 void Multigrid::apply_operator(const std::vector<double>& x, std::vector<double>& y) const {
   y.resize(x.size());
   const int threads = compute_threads();
-#pragma omp parallel num_threads(threads) if (threads > 1)
-  {
+  run_parallel(threads, [&] {
     apply(0, x, y);
     if (!links_in_levels_ && operator_links_.has_links()) {
       const int n = static_cast<int>(x.size());
@@ -100,7 +99,7 @@ void Multigrid::apply_operator(const std::vector<double>& x, std::vector<double>
       for (int c = 0; c < n; ++c) y[c] += operator_links_.link_diag(c) * x[c];
       add_links(operator_links_, x, y);
     }
-  }
+  });
 }
 
 void Multigrid::set_operator(const FvMesh& m, const std::vector<PressureLink>& links, bool links_in_preconditioner) {
@@ -464,14 +463,13 @@ void Multigrid::precondition(const std::vector<double>& r, std::vector<double>& 
   Level& L = levels_[0];
   const int n = static_cast<int>(r.size()), threads = compute_threads();
   z.resize(n);
-#pragma omp parallel num_threads(threads) if (threads > 1)
-  {
+  run_parallel(threads, [&] {
 #pragma omp for schedule(static)
     for (int c = 0; c < n; ++c) L.b[c] = r[c], L.x[c] = 0.0;
     vcycle(0);
 #pragma omp for schedule(static)
     for (int c = 0; c < n; ++c) z[c] = L.x[c];
-  }
+  });
 }
 
 // p . q: on one thread the plain sum in index order; on more, fixed blocks

@@ -24,4 +24,22 @@ int set_compute_threads(int threads);
 // The kernels' thread count: 1 until set_compute_threads is called.
 int compute_threads();
 
+// Runs body() as an OpenMP parallel region on `threads` threads, or, on one,
+// as a plain call: its worksharing loops, barriers and `single` blocks then
+// run outside any region, serially, without the team set-up and barrier
+// calls that even a one-thread region makes (a V-cycle has about a hundred).
+// (A file compiled without OpenMP runs body() once, serially.)
+template <class Body>
+void run_parallel(int threads, Body&& body) {
+#ifdef _OPENMP
+  if (threads > 1) {
+#pragma omp parallel num_threads(threads)
+    body();
+    return;
+  }
+#endif
+  (void)threads;
+  body();
+}
+
 }  // namespace cosim
