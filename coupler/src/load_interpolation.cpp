@@ -16,7 +16,7 @@ void LoadInterpolation::check(const StructureAdapter& solver) const {
 }
 
 InterfaceLoads LoadInterpolation::window_loads(InterfaceLoads at_end) {
-  if (!linear_ && !blended()) return at_end;
+  if (!keeps_window_start()) return at_end;
   last_ = at_end.dp;
   if (linear_) {
     at_end.dp_start = start_;
@@ -28,11 +28,11 @@ InterfaceLoads LoadInterpolation::window_loads(InterfaceLoads at_end) {
 }
 
 void LoadInterpolation::window_closed() {
-  if (linear_ || blended()) start_ = last_;
+  if (keeps_window_start()) start_ = last_;
 }
 
 void LoadInterpolation::archive(StateArchive& a) {
-  if (!linear_ && !blended()) return;
+  if (!keeps_window_start()) return;
   auto s = a.scope("load_interpolation");
   a.field("window_start_dp_pa", start_);
 }

@@ -31,6 +31,8 @@ class LoadInterpolation {
   explicit LoadInterpolation(const CouplingSettings& settings);
   bool linear() const { return linear_; }
   bool blended() const { return end_weight_ < 1.0; }
+  // Linear or blended: the loads at the window's start are part of its loads.
+  bool keeps_window_start() const { return linear_ || blended(); }
   // Throws CouplingError when linear and the structure cannot follow a load linear in time.
   void check(const StructureAdapter& solver) const;
   // The loads of this iterate (the loads at t_n+1), with the window's start

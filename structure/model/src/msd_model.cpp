@@ -18,7 +18,7 @@ constexpr double kPi = 3.14159265358979323846;
 }
 
 MsdModel::MsdModel(const MsdParameters& parameters)
-    : p_(parameters), n_(parameters.canopy_nodes), nl_(parameters.line_nodes), nodes_(n_ + nl_ + 1) {
+    : p_(parameters), half_gore_(parameters.gores), n_(parameters.canopy_nodes), nl_(parameters.line_nodes), nodes_(n_ + nl_ + 1) {
   if (n_ < 3) throw std::invalid_argument("the canopy needs at least 3 nodes");
   // State offsets: apex [y, v], planar nodes [x, y, u, v], payload [y, v].
   offset_.resize(nodes_);
@@ -208,8 +208,8 @@ void MsdModel::evaluate(const double* y, const std::vector<double>& dp, BulgeAng
     nx_[k] = nx, ny_[k] = ny;
     if (k > 0) {  // at the apex R = 0: no chord, no pressure force
       const double trib = 0.5 * (len_[k - 1] + (k < n_ - 1 ? len_[k] : 0.0));  // current radial length
-      if (!mass_per_area_.empty()) added_mass_[k] = mass_per_area_[k] * trib * 2.0 * px_[k] * std::sin(kPi / p_.gores);
-      const CalaLoad load = cala_load_per_length(dp[k], px_[k], w_[k], nx, ny, p_.gores, p_.fabric_stiffness, psi[k]);
+      if (!mass_per_area_.empty()) added_mass_[k] = mass_per_area_[k] * trib * 2.0 * px_[k] * half_gore_.sin;
+      const CalaLoad load = cala_load_per_length(dp[k], px_[k], w_[k], nx, ny, half_gore_, p_.fabric_stiffness, psi[k]);
       fx_[k] += trib * load.fr;
       fy_[k] += trib * load.fy;
       if (power) power_.pressure += trib * (load.fr * vx_[k] + load.fy * vy_[k]);

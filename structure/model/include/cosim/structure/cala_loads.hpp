@@ -22,9 +22,19 @@ struct CalaLoad {
   BulgeSolution bulge;        // psi and horizontal-member tension at this station
 };
 
+// sin and cos of the half-gore angle pi/N: the same at every station of a
+// canopy, so a model computes them once.
+struct HalfGoreAngle {
+  explicit HalfGoreAngle(int gores);
+  double sin = 0.0, cos = 1.0;
+};
+
 // dp [Pa]; radius R [m] of the radial here; w constructed gore width [m];
-// (nx, ny) unit normal; gores N; hoop_stiffness E_h [N/m]; psi_guess as for
-// solve_bulge_angle.
+// (nx, ny) unit normal; the half-gore angle of N gores; hoop_stiffness E_h
+// [N/m]; psi_guess as for solve_bulge_angle.
+CalaLoad cala_load_per_length(double dp, double radius, double gore_width, double nx, double ny,
+                              const HalfGoreAngle& half_gore, double hoop_stiffness, double psi_guess = -1.0);
+// The same for N gores.
 CalaLoad cala_load_per_length(double dp, double radius, double gore_width, double nx, double ny, int gores,
                               double hoop_stiffness, double psi_guess = -1.0);
 

@@ -17,6 +17,7 @@
 // payload-velocity column (normal damping is relative to the payload).
 #pragma once
 
+#include "cosim/structure/cala_loads.hpp"
 #include "cosim/structure/cvode_integrator.hpp"
 #include "cosim/structure/fixed_step_integrator.hpp"
 #include "cosim/structure/meridional_springs.hpp"
@@ -128,6 +129,7 @@ class MsdModel {
   void rates(const double* y, const std::vector<double>& dp, double* ydot, BulgeAngleWarmStart& warm);
 
   MsdParameters p_;
+  HalfGoreAngle half_gore_;  // pi / gores, for every station's CALA load and added mass
   int n_, nl_, nodes_, state_size_, payload_offset_;
   std::vector<int> offset_;
   std::vector<double> mass_, cn_, s0_, w_, dp_;
