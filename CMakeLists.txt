@@ -12,6 +12,28 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# The instruction set the code is compiled for (-march=COSIM_ARCH): "native",
+# the default, is this machine's CPU (AVX-512 and FMA here: the fluid's step
+# about 9 % faster than generic x86-64; README "Performance"); the binaries
+# then run only on CPUs with the same instructions. For binaries that must run
+# elsewhere, give a portable level (-DCOSIM_ARCH=x86-64-v3, or x86-64), or ""
+# for the compiler's default. One level for every target: Eigen's alignment
+# and the inline code of its headers must be the same in every file of a
+# program.
+set(COSIM_ARCH "native" CACHE STRING "-march= for every target (native, x86-64-v3, x86-64, or empty for the compiler's default)")
+if(COSIM_ARCH)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag("-march=${COSIM_ARCH}" COSIM_ARCH_SUPPORTED_${COSIM_ARCH})
+  if(NOT COSIM_ARCH_SUPPORTED_${COSIM_ARCH})
+    message(FATAL_ERROR "COSIM_ARCH=${COSIM_ARCH}: the compiler does not take -march=${COSIM_ARCH}; "
+                        "give another level (x86-64-v3, x86-64) or -DCOSIM_ARCH= for its default")
+  endif()
+  add_compile_options(-march=${COSIM_ARCH})
+  # GCC 12 reports Eigen's AVX-512 packet code (its own headers) as maybe
+  # uninitialised when it inlines it; not a finding in this code.
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wno-maybe-uninitialized>)
+endif()
+
 option(COSIM_BUILD_TESTS "Build unit and interface tests" ON)
 
 # Every dependency comes from a Debian package (scripts/setup installs them).

@@ -80,9 +80,18 @@ void AleFlowSolver::move_grid(const StructuredGrid& next) {
 }
 
 AleFlowSolver::Checkpoint AleFlowSolver::checkpoint() {
+  Checkpoint c;
+  checkpoint_into(c);
+  return c;
+}
+
+void AleFlowSolver::checkpoint_into(Checkpoint& c) {
   operator_current_ = false;
-  return Checkpoint{grid_, next_, moved_, mesh_,           bc_,      u_, v_, p_, flux_, grid_flux_, q_, gpx_,
-                    gpy_,  t_,    step_,  baffle_.state(), previous_};
+  c.grid = grid_, c.next = next_, c.moved = moved_, c.mesh = mesh_, c.bc = bc_;
+  c.u = u_, c.v = v_, c.p = p_, c.flux = flux_, c.grid_flux = grid_flux_, c.q = q_, c.gpx = gpx_, c.gpy = gpy_;
+  c.t = t_, c.step = step_;
+  c.porous = baffle_.state();
+  c.previous = previous_;
 }
 
 void AleFlowSolver::restore(const Checkpoint& c) {

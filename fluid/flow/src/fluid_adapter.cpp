@@ -137,9 +137,14 @@ class AleFluidAdapter : public FluidAdapter {
   bool can_checkpoint() const override { return true; }
   void save_checkpoint() override {
     write_pending_snapshot();
-    checkpoint_ =
-        std::make_unique<Checkpoint>(Checkpoint{grid_, polar_, solver_->checkpoint(), state_, surface_, loads_, report_,
-                                                t_, drag_, pdrag_, last_dt_, step_, next_snapshot_});
+    // Assigned member by member into the one checkpoint, whose storage is reused from window to window.
+    if (!checkpoint_) checkpoint_ = std::make_unique<Checkpoint>(Checkpoint{grid_, polar_, {}, {}, {}, {}, {}});
+    Checkpoint& c = *checkpoint_;
+    c.grid = grid_, c.polar = polar_;
+    solver_->checkpoint_into(c.solver);
+    c.state = state_, c.surface = surface_, c.loads = loads_, c.report = report_;
+    c.t = t_, c.drag = drag_, c.pdrag = pdrag_, c.last_dt = last_dt_, c.step = step_;
+    c.next_snapshot = next_snapshot_;
   }
   void restore_checkpoint() override {
     const Checkpoint& c = *checkpoint_;
@@ -223,9 +228,9 @@ class AleFluidAdapter : public FluidAdapter {
     SurfacePressure surface;
     NodeLoads loads;
     StepReport report;
-    double t, drag, pdrag, last_dt;
-    long step;
-    std::size_t next_snapshot;
+    double t = 0.0, drag = 0.0, pdrag = 0.0, last_dt = 0.0;
+    long step = 0;
+    std::size_t next_snapshot = 0;
   };
 
   void write_pending_snapshot() {

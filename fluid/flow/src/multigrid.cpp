@@ -56,27 +56,48 @@ double Multigrid::Level::link_diag(int c) const {
   return d;
 }
 
-// Links merged per cell pair, stored both ways by cell.
+// Links merged per cell pair, stored both ways by cell: a cell's partners in
+// the order they first appear in `links`, each sum in the order of `links`.
+// Rebuilt for every operator, in the level's own storage (no allocation once
+// it has held as many links).
 void Multigrid::set_links(Level& L, const std::vector<PressureLink>& links) {
   const int n = L.ni * L.nj;
   L.link_start.assign(n + 1, 0), L.link_cell.clear(), L.link_k.clear(), L.link_rhs.clear(), L.linked_cells.clear();
-  std::vector<std::vector<std::pair<int, double>>> by_cell(n);
+  // Both ends of every link, counted per cell, then placed in link order (a
+  // counting sort keeps the order of `links` within each cell).
+  for (const PressureLink& l : links)
+    if (l.a != l.b) ++L.link_start[l.a + 1], ++L.link_start[l.b + 1];
+  for (int c = 0; c < n; ++c) L.link_start[c + 1] += L.link_start[c];
+  const int ends = L.link_start[n];
+  if (ends == 0) return;
+  L.link_cell.resize(ends), L.link_k.resize(ends);
+  std::vector<int>& next = L.link_fill;
+  next.assign(L.link_start.begin(), L.link_start.end() - 1);
   for (const PressureLink& l : links) {
     if (l.a == l.b) continue;
-    for (int side = 0; side < 2; ++side) {
-      const int c = side == 0 ? l.a : l.b, other = side == 0 ? l.b : l.a;
-      auto it = std::find_if(by_cell[c].begin(), by_cell[c].end(), [&](const auto& p) { return p.first == other; });
-      if (it == by_cell[c].end()) by_cell[c].emplace_back(other, l.coefficient);
-      else
-        it->second += l.coefficient;
-    }
+    L.link_cell[next[l.a]] = l.b, L.link_k[next[l.a]++] = l.coefficient;
+    L.link_cell[next[l.b]] = l.a, L.link_k[next[l.b]++] = l.coefficient;
   }
+  // Merge the repeated partners of each cell onto their first appearance, in place.
+  int out = 0;
   for (int c = 0; c < n; ++c) {
-    for (const auto& p : by_cell[c]) L.link_cell.push_back(p.first), L.link_k.push_back(p.second);
-    L.link_start[c + 1] = static_cast<int>(L.link_cell.size());
-    if (!by_cell[c].empty()) L.linked_cells.push_back(c);
+    const int begin = L.link_start[c], end = L.link_start[c + 1], first = out;
+    for (int l = begin; l < end; ++l) {
+      int m = first;
+      while (m < out && L.link_cell[m] != L.link_cell[l]) ++m;
+      if (m < out) {
+        L.link_k[m] += L.link_k[l];
+      } else {
+        L.link_cell[out] = L.link_cell[l], L.link_k[out] = L.link_k[l];
+        ++out;
+      }
+    }
+    L.link_start[c] = first;
+    if (out > first) L.linked_cells.push_back(c);
   }
-  if (L.has_links()) L.link_rhs.assign(n, 0.0);
+  L.link_start[n] = out;
+  L.link_cell.resize(out), L.link_k.resize(out);
+  L.link_rhs.assign(n, 0.0);
 }
 
 void Multigrid::add_links(const Level& L, const std::vector<double>& x, std::vector<double>& y) {
@@ -128,12 +149,16 @@ void Multigrid::set_operator(const FvMesh& m, const std::vector<PressureLink>& l
   build_hierarchy();
 }
 
+// The coarse levels are rebuilt for every operator in the storage of the last
+// hierarchy (the same sizes every time on one grid: no allocation).
 void Multigrid::build_hierarchy() {
-  levels_.resize(1);
-  for (;;) {
-    const Level& F = levels_.back();
-    if (F.ni * F.nj <= 256 || F.ni < 4 || F.nj < 4) break;
-    Level C;
+  std::size_t depth = 1;
+  for (;; ++depth) {
+    const Level& last = levels_[depth - 1];
+    if (last.ni * last.nj <= 256 || last.ni < 4 || last.nj < 4) break;
+    if (levels_.size() <= depth) levels_.emplace_back();
+    const Level& F = levels_[depth - 1];
+    Level& C = levels_[depth];
     C.ni = (F.ni + 1) / 2, C.nj = (F.nj + 1) / 2;
     C.axi.assign((C.ni + 1) * C.nj, 0.0), C.aeta.assign(C.ni * (C.nj + 1), 0.0), C.diag.assign(C.ni * C.nj, 0.0);
     for (int I = 1; I < C.ni; ++I)
@@ -163,9 +188,11 @@ void Multigrid::build_hierarchy() {
         }
       set_links(C, coarse);
       for (int c = 0; c < C.ni * C.nj; ++c) C.diag[c] += C.link_diag(c);
+    } else {
+      set_links(C, {});
     }
-    levels_.push_back(std::move(C));
   }
+  levels_.resize(depth);
   for (std::size_t k = 0; k < levels_.size(); ++k) {
     Level& L = levels_[k];
     int n = L.ni * L.nj;

@@ -65,6 +65,7 @@ class Multigrid {
     std::vector<int> link_start, link_cell;
     std::vector<double> link_k, link_rhs;
     std::vector<int> linked_cells;  // the cells with at least one link, in index order
+    std::vector<int> link_fill;     // set_links' work: the next free entry of each cell
     bool has_links() const { return !link_cell.empty(); }
     double link_diag(int c) const;
     // The sum of k x_partner into link_rhs.

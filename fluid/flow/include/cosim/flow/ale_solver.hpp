@@ -104,6 +104,9 @@ class AleFlowSolver {
     PreviousTimeLevel previous;  // BDF2: the level n-1 (empty with Euler)
   };
   Checkpoint checkpoint();
+  // The same into an existing checkpoint, reusing its storage (no allocation
+  // once it has held one: the implicit coupling saves one every window).
+  void checkpoint_into(Checkpoint& c);
   void restore(const Checkpoint& c);
   // Restart (docs/restart.md): the same state to a checkpoint file and back
   // (saved or loaded); a time level added to Checkpoint is added here too.
