@@ -11,7 +11,9 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kMaxIterations = 60;
 }  // namespace
 
-double psi_minus_sin(double psi) {
+namespace {
+// psi - sin(psi), given sin(psi) (used above 0.5 only).
+double psi_minus_sin(double psi, double sin_psi) {
   if (std::abs(psi) < 0.5) {
     // Taylor series psi^3/3! - psi^5/5! + ... - psi^17/17!: the first term left
     // out, psi^19/19!, is below 1e-17 of the sum for |psi| < 0.5. Above 0.5 the
@@ -24,8 +26,11 @@ double psi_minus_sin(double psi) {
     }
     return sum;
   }
-  return psi - std::sin(psi);
+  return psi - sin_psi;
 }
+}  // namespace
+
+double psi_minus_sin(double psi) { return psi_minus_sin(psi, std::sin(psi)); }
 
 BulgeSolution solve_bulge_angle(double w, double c, double dp, double hoop_stiffness, double psi_guess) {
   BulgeSolution out;
@@ -57,7 +62,8 @@ BulgeSolution solve_bulge_angle(double w, double c, double dp, double hoop_stiff
   // root decreases monotonically onto it; from the left, a step with g' > 0
   // overshoots to the right (convexity); g' <= 0 only left of the root, where we
   // restart from pi.
-  auto g = [&](double p) { return one_minus_rho * p + rho * psi_minus_sin(p) - kappa; };
+  // g and g' at each iterate from one sin and cos of it (one sincos call).
+  auto g = [&](double p, double sin_p) { return one_minus_rho * p + rho * psi_minus_sin(p, sin_p) - kappa; };
   double psi;
   if (psi_guess > 0.0 && psi_guess < kPi) {
     psi = psi_guess;
@@ -69,9 +75,10 @@ BulgeSolution solve_bulge_angle(double w, double c, double dp, double hoop_stiff
   if (adp == 0.0) psi = std::max(psi, std::sqrt(6.0 * (rho - 1.0) / rho));  // keep off the trivial root 0
   int it = 0;
   for (; it < kMaxIterations; ++it) {
-    const double gv = g(psi);
+    const double sin_psi = std::sin(psi), cos_psi = std::cos(psi);
+    const double gv = g(psi, sin_psi);
     if (gv == 0.0) break;
-    const double dg = 1.0 - rho * std::cos(psi);
+    const double dg = 1.0 - rho * cos_psi;
     double next;
     if (dg <= 0.0) {
       next = kPi;  // left of g's minimum, hence left of the root

@@ -1,4 +1,4 @@
-// FixedStepIntegrator: ARKODE ARKStep (SUNDIALS 6.4), fixed step, implicit only; see fixed_step_integrator.hpp.
+// FixedStepIntegrator: fixed-step Runge-Kutta with ARKODE's tables (SUNDIALS 6.4); see fixed_step_integrator.hpp.
 #include "cosim/structure/fixed_step_integrator.hpp"
 
 #include "band_jacobian.hpp"
@@ -64,6 +64,10 @@ struct FixedStepIntegrator::Impl {
   SUNLinearSolver LS = nullptr;
   SUNNonlinearSolver NLS = nullptr;
   void* mem = nullptr;
+  // Explicit tables: ARKODE's Butcher table, stepped here (explicit_substep).
+  ARKodeButcherTable erk = nullptr;
+  std::vector<double> stage_rates, stage_state;  // the stages' f (stages x n), a stage's y
+  IntegratorStats explicit_counts;               // steps and RHS calls since the window's start
   GuardedRhs call_rhs;
   BandJacobian jacobian;
   bool jacobian_kept = false;  // window_jacobian belongs to (window_t, window_y)
@@ -77,6 +81,7 @@ struct FixedStepIntegrator::Impl {
   Impl(OdeSystem& s, const FixedStepSettings& st)
       : system(s), settings(st), n(s.size()), call_rhs(s), jacobian(s), f0(n), weights(n) {}
   ~Impl() {
+    if (erk) ARKodeButcherTable_Free(erk);
     if (mem) ARKStepFree(&mem);
     if (NLS) SUNNonlinSolFree(NLS);
     if (LS) SUNLinSolFree(LS);
@@ -148,6 +153,13 @@ struct FixedStepIntegrator::Impl {
     std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(y));
     std::copy(settings.absolute_tolerance.begin(), settings.absolute_tolerance.end(), N_VGetArrayPointer(atol));
     const bool implicit = is_implicit(settings.table);
+    if (!implicit) {
+      erk = ARKodeButcherTable_LoadERK(explicit_table(settings.table));
+      if (!erk) throw IntegratorError("ARKodeButcherTable_LoadERK failed", "ARK_MEM_FAIL");
+      stage_rates.assign(static_cast<std::size_t>(erk->stages) * n, 0.0);
+      stage_state.assign(n, 0.0);
+      return;
+    }
     mem = implicit ? ARKStepCreate(nullptr, &Impl::rhs, t0, y, ctx) : ARKStepCreate(&Impl::rhs, nullptr, t0, y, ctx);
     if (!mem) throw IntegratorError("ARKStepCreate failed", "ARK_MEM_FAIL");
     check(ARKStepSetErrHandlerFn(mem, &GuardedRhs::error_handler, &call_rhs), "ARKStepSetErrHandlerFn");
@@ -177,7 +189,41 @@ struct FixedStepIntegrator::Impl {
     check(ARKStepSetJacFn(mem, &Impl::band_jacobian), "ARKStepSetJacFn");
   }
 
+  // One explicit Runge-Kutta step of length h from (t, y), in place:
+  //   z_i = y + h sum_{j<i} A_ij k_j,  k_i = f(t + c_i h, z_i),  y += h sum_i b_i k_i,
+  // ARKODE's table stepped without ARKODE's per-step work (error weights,
+  // interpolation, step bookkeeping), which costs more than the two right-hand
+  // sides of a Heun step on the C-9's 160 equations. Returns the RHS's flag.
+  int explicit_substep(double t, double h) {
+    double* yv = N_VGetArrayPointer(y);
+    const int stages = erk->stages;
+    for (int i = 0; i < stages; ++i) {
+      const double* z = yv;
+      if (i > 0) {
+        double* zi = stage_state.data();
+        std::copy(yv, yv + n, zi);
+        for (int j = 0; j < i; ++j) {
+          const double a = h * erk->A[i][j];
+          if (a == 0.0) continue;
+          const double* kj = &stage_rates[static_cast<std::size_t>(j) * n];
+          for (int m = 0; m < n; ++m) zi[m] += a * kj[m];
+        }
+        z = zi;
+      }
+      ++explicit_counts.rhs_evals;
+      if (int r = call_rhs(t + erk->c[i] * h, z, &stage_rates[static_cast<std::size_t>(i) * n])) return r;
+    }
+    for (int i = 0; i < stages; ++i) {
+      const double w = h * erk->b[i];
+      const double* ki = &stage_rates[static_cast<std::size_t>(i) * n];
+      for (int m = 0; m < n; ++m) yv[m] += w * ki[m];
+    }
+    ++explicit_counts.steps;
+    return 0;
+  }
+
   IntegratorStats counters_since_reinit() const {
+    if (erk) return explicit_counts;
     IntegratorStats s;
     long fe = 0, fi = 0;
     check(ARKStepGetNumSteps(mem, &s.steps), "ARKStepGetNumSteps");
@@ -215,9 +261,9 @@ void FixedStepIntegrator::advance_to(double t_end, long step) {
   m.before_reinit.newton_iters += before.newton_iters, m.before_reinit.newton_fails += before.newton_fails;
   m.before_reinit.error_test_fails += before.error_test_fails;
   // A fresh start: no stage predictor, step counter or Jacobian age carried from the last window.
-  if (is_implicit(m.settings.table)) m.check(ARKStepReInit(m.mem, nullptr, &Impl::rhs, t_, m.y), "ARKStepReInit");
+  if (m.erk) m.explicit_counts = IntegratorStats{};
   else
-    m.check(ARKStepReInit(m.mem, &Impl::rhs, nullptr, t_, m.y), "ARKStepReInit");
+    m.check(ARKStepReInit(m.mem, nullptr, &Impl::rhs, t_, m.y), "ARKStepReInit");
   const double max_h = m.settings.max_substep;
   const int substeps = max_h > 0.0 ? std::max(1, static_cast<int>(std::ceil((t_end - t_) / max_h * (1.0 - 1e-12))))
                                    : m.settings.substeps;
@@ -226,6 +272,20 @@ void FixedStepIntegrator::advance_to(double t_end, long step) {
   for (int i = 0; i < substeps; ++i) {
     // The last substep ends exactly at t_end (the sum of the others may miss it by round-off).
     const double h = i + 1 < substeps ? m.h : t_end - t;
+    if (m.erk) {
+      if (const int r = m.explicit_substep(t, h)) {
+        // As ARKODE reports them with a fixed step: a non-finite value cannot be
+        // retried with a smaller step, and a model error stops the integration.
+        const std::string flag = r > 0 ? "ARK_UNREC_RHSFUNC_ERR" : "ARK_RHSFUNC_FAIL";
+        std::ostringstream o;
+        o.precision(10);
+        o << name() << " (" << substeps << " substeps) failed with " << flag << " at coupling step " << step
+          << ", t = " << t << " s (advancing to " << t_end << " s)" << m.call_rhs.reason();
+        throw IntegratorError(o.str(), flag);
+      }
+      t = i + 1 < substeps ? t + h : t_end;
+      continue;
+    }
     int flag = ARKStepSetFixedStep(m.mem, h);
     if (flag >= 0) flag = ARKStepEvolve(m.mem, t_end, m.y, &t, ARK_ONE_STEP);
     if (flag >= 0) continue;
@@ -252,7 +312,9 @@ const double* FixedStepIntegrator::state() const { return N_VGetArrayPointer(imp
 
 int FixedStepIntegrator::size() const { return impl_->n; }
 
-std::string FixedStepIntegrator::name() const { return "ARKODE " + table_name(impl_->settings.table); }
+std::string FixedStepIntegrator::name() const {
+  return (impl_->erk ? "explicit " : "ARKODE ") + table_name(impl_->settings.table);
+}
 
 void FixedStepIntegrator::continue_counts(const IntegratorStats& before) {
   auto& m = *impl_;

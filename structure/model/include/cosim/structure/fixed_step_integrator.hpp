@@ -1,10 +1,14 @@
-// A fixed-step Runge-Kutta integrator (SUNDIALS ARKODE ARKStep) for
-// y' = f(t, y): explicit, or diagonally implicit with the band direct linear
-// solver and the difference band Jacobian of band_jacobian.hpp. Each coupling
+// A fixed-step Runge-Kutta integrator with SUNDIALS ARKODE's tables for
+// y' = f(t, y): explicit, stepped here from ARKODE's Butcher table (ARKStep's
+// own per-step work, error weights and interpolation that a fixed explicit
+// step does not use, cost more than the C-9's two right-hand sides of a Heun
+// step: 370 against 210 us per coupling iteration), or diagonally implicit by
+// ARKODE ARKStep with the band direct linear solver and the difference band
+// Jacobian of band_jacobian.hpp. Each coupling
 // step (a "window") is cut into equal substeps, so the response of a window is
 // a deterministic function of its start state and loads at a fixed cost,
 // whatever happened before: a one-step method has no history, and ARKODE is
-// re-initialised at every window's start.
+// re-initialised at every window's start (implicit tables).
 //
 // Tables (ARKODE's names):
 //   rk2      ARKODE_HEUN_EULER_2_1_2, Heun's method, 2 stages, order 2
