@@ -280,7 +280,10 @@ void FixedStepIntegrator::advance_to(double t_end, long step) {
         std::ostringstream o;
         o.precision(10);
         o << name() << " (" << substeps << " substeps) failed with " << flag << " at coupling step " << step
-          << ", t = " << t << " s (advancing to " << t_end << " s)" << m.call_rhs.reason();
+          << ", t = " << t << " s (advancing to " << t_end << " s)"
+          << (r > 0 ? ": the right-hand side gave a non-finite value, and a fixed substep cannot shrink "
+                      "(a substep beyond the method's stability limit, or a diverging model)"
+                    : m.call_rhs.reason());
         throw IntegratorError(o.str(), flag);
       }
       t = i + 1 < substeps ? t + h : t_end;
