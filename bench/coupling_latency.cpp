@@ -14,6 +14,7 @@
 // (structure) seconds before each of its sends, as the solvers do in a run
 // (the C-9: 3e-3,1.3e-3); the structure's part is subtracted from the round
 // trip, so what is printed is still the cost of the two messages.
+#include "cosim/common/command_line.hpp"
 #include "cosim/coupler/coupling_scheme.hpp"
 #include "cosim/coupler/participant.hpp"
 
@@ -162,7 +163,14 @@ void measure(const std::string& name, const std::string& raw_endpoint, const std
 }  // namespace
 
 int main(int argc, char** argv) {
-  int round_trips = argc > 1 ? std::max(2 * kBlock, std::atoi(argv[1])) : 20000;
+  int round_trips = 20000;
+  CLI::App app{"Median round trip of one 25-node coupling step through Participant beside raw libzmq, ipc and tcp",
+               "coupling_latency"};
+  app.add_option("ROUND_TRIPS", round_trips, "round trips per transport (at least " + std::to_string(2 * kBlock) + ")")
+      ->check(CLI::Range(2 * kBlock, 100000000))
+      ->capture_default_str();
+  app.footer("Environment: BENCH_WORK_S=F,S, each side's compute [s] before each send (fluid, structure).");
+  if (const int status = cosim::parse_command_line(app, argc, argv); status >= 0) return status;
   if (const char* w = std::getenv("BENCH_WORK_S")) {
     if (std::sscanf(w, "%lf,%lf", &work_fluid, &work_structure) != 2 || work_fluid < 0 || work_structure < 0) {
       std::fprintf(stderr, "coupling_latency: BENCH_WORK_S must be F,S (seconds, >= 0), got '%s'\n", w);

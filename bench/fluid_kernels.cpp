@@ -15,6 +15,7 @@
 // (ImplicitMomentum::solve), one pressure solve (set_operator with the
 // fabric's links and PressureSolver::solve from zero to the case's 1e-9), and
 // a whole ALE step (AleFlowSolver::advance from a checkpoint).
+#include "cosim/common/command_line.hpp"
 #include "cosim/common/shape_sequence.hpp"
 #include "cosim/common/threads.hpp"
 #include "cosim/flow/ale_solver.hpp"
@@ -58,9 +59,18 @@ Timing time_calls(int repeats, const std::function<void()>& call) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int repeats = argc > 1 ? std::atoi(argv[1]) : 200, threads = argc > 2 ? std::atoi(argv[2]) : 2;
-  const int ni = argc > 3 ? std::atoi(argv[3]) : 98, nj = argc > 4 ? std::atoi(argv[4]) : 60;
-  const int warm = argc > 5 ? std::atoi(argv[5]) : 30;
+  int repeats = 200, threads = 2, ni = 98, nj = 60, warm = 30;
+  CLI::App app{"Wall time of the fluid's kernels on one thread and on more, on the C-9's porous 98 x 60 grid",
+               "fluid_kernels_bench"};
+  app.add_option("REPEATS", repeats, "calls of each kernel per thread count")->check(CLI::Range(1, 1000000000))
+      ->capture_default_str();
+  app.add_option("THREADS", threads, "the largest thread count")->check(CLI::Range(1, 256))->capture_default_str();
+  app.add_option("CELLS_AROUND", ni, "cells around the canopy")->check(CLI::Range(8, 4096))->capture_default_str();
+  app.add_option("CELLS_OUT", nj, "cells outward")->check(CLI::Range(4, 4096))->capture_default_str();
+  app.add_option("WARM", warm, "steps of 1e-3 s from t = 0.6 s before the kernels are timed")
+      ->check(CLI::Range(0, 1000000000))
+      ->capture_default_str();
+  if (const int status = cosim::parse_command_line(app, argc, argv); status >= 0) return status;
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   const ShapeSequence shapes = read_shape_sequence(std::string(COSIM_SOURCE_DIR) + "/configs/shapes/c9_inflation.h5");
   const double t0 = 0.6, dt = 1e-3, rho = 1.225, nu = 1.5e-5;

@@ -11,6 +11,7 @@
 // dt, the largest speed and its cell, pressure iterations); BENCH_CFL (0.5),
 // BENCH_DT (fixed step), BENCH_T_END (stop at this time), BENCH_IC=1 (CG+IC
 // instead of the multigrid, the case-file default).
+#include "cosim/common/command_line.hpp"
 #include "cosim/flow/ale_solver.hpp"
 #include "cosim/grid/c_grid.hpp"
 
@@ -24,7 +25,14 @@
 using namespace cosim;
 
 int main(int argc, char** argv) {
-  const int steps = argc > 1 ? std::atoi(argv[1]) : 100, levels = argc > 2 ? std::atoi(argv[2]) : 3;
+  int steps = 100, levels = 3;
+  CLI::App app{"Median wall time of one fluid step around the rigid C-9 at 70 x 60, 140 x 120 and 280 x 240",
+               "fluid_step_bench"};
+  app.add_option("STEPS", steps, "steps per grid")->check(CLI::Range(1, 1000000000))->capture_default_str();
+  app.add_option("LEVELS", levels, "grids, from 70 x 60 doubling")->check(CLI::Range(1, 5))->capture_default_str();
+  app.footer("Environment: BENCH_TRANSLATE, BENCH_VERBOSE=K, BENCH_CFL, BENCH_DT [s], BENCH_T_END [s], BENCH_IC=1 "
+             "(the comment at the top of bench/fluid_step.cpp).");
+  if (const int status = cosim::parse_command_line(app, argc, argv); status >= 0) return status;
   const double descent = -5.4864, rho = 1.225, nu = 1.5e-5;
   double base_per_cell = 0;
   const int every = std::getenv("BENCH_VERBOSE") ? std::max(1, std::atoi(std::getenv("BENCH_VERBOSE"))) : 0;

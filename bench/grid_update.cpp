@@ -10,7 +10,8 @@
 // grid velocity yet for the extrapolated start: the boundary blend only) is
 // printed separately, it is paid once per run.
 //
-// Usage: grid_update_bench [SHAPES.h5] [steps at 70x60, default 200] [levels, default 3]
+// Usage: grid_update_bench [SHAPES.h5] [steps at 70x60, default 200] [levels, default 3] (--help)
+#include "cosim/common/command_line.hpp"
 #include "cosim/common/shape_sequence.hpp"
 #include "cosim/grid/c_grid.hpp"
 #include "shape_frames.hpp"
@@ -26,11 +27,24 @@ using namespace cosim::grid;
 using cosim::bench::shape_at;
 
 int main(int argc, char** argv) {
-  const std::string file = argc > 1 ? argv[1] : std::string(COSIM_SOURCE_DIR) + "/configs/shapes/c9_inflation.h5";
-  const int base_steps = argc > 2 ? std::stoi(argv[2]) : 200;
-  const int levels = argc > 3 ? std::stoi(argv[3]) : 3;
+  std::string file = std::string(COSIM_SOURCE_DIR) + "/configs/shapes/c9_inflation.h5";
+  int base_steps = 200, levels = 3;
+  CLI::App app{"Wall time of one C-grid update of the inflating C-9 at 70 x 60, 140 x 120 and 280 x 240",
+               "grid_update_bench"};
+  app.add_option("SHAPES_H5", file, "the shape sequence (HDF5)")->check(CLI::ExistingFile)->capture_default_str();
+  app.add_option("STEPS", base_steps, "updates at 70 x 60 (halved at each finer grid)")
+      ->check(CLI::Range(1, 1000000000))
+      ->capture_default_str();
+  app.add_option("LEVELS", levels, "grids, from 70 x 60 doubling")->check(CLI::Range(1, 5))->capture_default_str();
+  if (const int status = cosim::parse_command_line(app, argc, argv); status >= 0) return status;
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
-  const ShapeSequence shapes = read_shape_sequence(file);
+  ShapeSequence shapes;
+  try {
+    shapes = read_shape_sequence(file);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "grid_update_bench: %s\n", e.what());
+    return 1;
+  }
   const double t0 = 0.6, dt = 1e-4;
   std::printf("grid update benchmark: C-9 inflation at t = %.2f s, dt = %.0e s per step (%s)\n", t0, dt, file.c_str());
   std::printf("%10s %8s %12s %12s %14s %12s %12s %14s\n", "cells", "steps", "median ms", "mean ms", "sweeps med/mean",

@@ -15,6 +15,7 @@
 // evaluations and Jacobians per iteration, and the error at the end against a
 // CVODE reference at tolerances 1e-12 on the same (piecewise constant) loads.
 //   build/bin/structure_step_bench [steps = 300]
+#include "cosim/common/command_line.hpp"
 #include "cosim/structure/cvode_integrator.hpp"
 #include "cosim/structure/fixed_step_integrator.hpp"
 #include "cosim/structure/msd_model.hpp"
@@ -110,7 +111,11 @@ Result run(const MsdParameters& p, int steps, double dt, int iterations) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int steps = argc > 1 ? std::max(20, std::atoi(argv[1])) : 300;
+  int steps = 300;
+  CLI::App app{"The C-9 structure as the implicit coupling drives it, each integrator: time per coupling iteration",
+               "structure_step_bench"};
+  app.add_option("STEPS", steps, "coupling steps of 1e-3 s")->check(CLI::Range(20, 100000000))->capture_default_str();
+  if (const int status = cosim::parse_command_line(app, argc, argv); status >= 0) return status;
   const double dt = 1e-3;
   const MsdParameters base = c9();
 

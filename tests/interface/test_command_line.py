@@ -115,5 +115,36 @@ class ToolCommandLine(unittest.TestCase):
             self.assertIn("--", h.stdout)
 
 
+class BenchmarkCommandLine(unittest.TestCase):
+    """The benchmark programs (README "Benchmarks") take their sizes as positionals, checked."""
+    PROGRAMS = {"bench/coupling_latency": "ROUND_TRIPS", "bench/fluid_kernels_bench": "REPEATS",
+                "bench/fluid_step_bench": "STEPS", "bench/grid_update_bench": "SHAPES_H5",
+                "structure_step_bench": "STEPS"}
+
+    def test_help_names_the_positionals(self):
+        for program, first in self.PROGRAMS.items():
+            h = run(exe(program), "--help")
+            self.assertEqual(h.returncode, 0, program + ": " + h.stderr)
+            self.assertIn(first, h.stdout, program)
+
+    def test_bad_values_are_named_before_any_work(self):
+        for program, argv, named in (("bench/coupling_latency", ["10"], "ROUND_TRIPS"),
+                                     ("bench/fluid_kernels_bench", ["many"], "REPEATS"),
+                                     ("bench/fluid_kernels_bench", ["10", "0"], "THREADS"),
+                                     ("bench/fluid_step_bench", ["10", "9"], "LEVELS"),
+                                     ("bench/grid_update_bench", ["no-such.h5"], "SHAPES_H5"),
+                                     ("structure_step_bench", ["5"], "STEPS"),
+                                     ("structure_step_bench", ["300", "2"], "2")):
+            r = run(exe(program), *argv)
+            self.assertEqual(r.returncode, 2, (program, argv, r.stderr))
+            self.assertIn(named, r.stderr, (program, argv))
+            self.assertEqual(r.stdout, "", (program, argv))
+
+    def test_a_file_that_is_not_a_shape_sequence_is_an_error(self):
+        r = run(exe("bench/grid_update_bench"), os.path.join(ROOT, "README.md"))
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertIn("README.md", r.stderr)
+
+
 if __name__ == "__main__":
     unittest.main()
