@@ -38,45 +38,66 @@ void ImplicitMomentum::assemble(const FvMesh& m, double nu, double dt, const std
 // Line i of cells j = 0 .. nj-1 solved exactly (Thomas) with the i-neighbours
 // held: the strong coupling across the thin wall cells is along j. The two
 // components share the matrix's off-diagonals but not its diagonal (the hoop
-// term), and never each other's values: each is relaxed on its own.
-double ImplicitMomentum::relax_line(int i, const std::vector<double>& diag, const std::vector<double>& r,
-                                    std::vector<double>& d, double* scratch) const {
+// term), and never each other's values: each is relaxed on its own. K
+// components' lines i go together on one thread: each one's arithmetic is what
+// it is alone (the same bits), and their recurrences, each a division per row,
+// overlap instead of waiting on each other. Component k's factors and solution
+// are scratch[2k nj ...] and scratch[(2k + 1) nj ...].
+template <int K>
+std::array<double, K> ImplicitMomentum::relax_lines(int i, const Components<const double, K>& diag,
+                                                   const Components<const double, K>& r,
+                                                   const Components<double, K>& d, double* scratch) const {
   const FvMesh& m = *mesh_;
   const int ni = m.ni, nj = m.nj, base = m.cell(i, 0);
-  double* g = scratch;
-  double* x = g + nj;
   // Forward elimination of  d_j x_j - lower_j x_(j-1) - upper_j x_(j+1) = rhs_j
   // (the ratio form of cosim/common/tridiagonal.hpp).
   for (int j = 0; j < nj; ++j) {
     const int c = base + j;
-    double s = r[c];
-    if (i > 0) s += to_plus_[m.xi_face(i, j)] * d[c - nj];
-    if (i < ni - 1) s += to_minus_[m.xi_face(i + 1, j)] * d[c + nj];
+    const double from_before = i > 0 ? to_plus_[m.xi_face(i, j)] : 0.0;
+    const double from_after = i < ni - 1 ? to_minus_[m.xi_face(i + 1, j)] : 0.0;
     const double lower = j > 0 ? to_plus_[m.eta_face(i, j)] : 0.0;
     const double upper = j < nj - 1 ? to_minus_[m.eta_face(i, j + 1)] : 0.0;
-    ratio_row(lower, diag[c], upper, s, j > 0 ? g[j - 1] : 0.0, j > 0 ? x[j - 1] : 0.0, g[j], x[j]);
+    for (int k = 0; k < K; ++k) {
+      double* g = scratch + 2 * k * nj;
+      double* x = g + nj;
+      double s = r[k][c];
+      if (i > 0) s += from_before * d[k][c - nj];
+      if (i < ni - 1) s += from_after * d[k][c + nj];
+      ratio_row(lower, diag[k][c], upper, s, j > 0 ? g[j - 1] : 0.0, j > 0 ? x[j - 1] : 0.0, g[j], x[j]);
+    }
   }
-  double change = 0;
+  std::array<double, K> change{};
   for (int j = nj - 1; j >= 0; --j) {
-    if (j < nj - 1) x[j] = ratio_back(x[j], g[j], x[j + 1]);
     const int c = base + j;
-    change = std::max(change, std::abs(x[j] - d[c]));
-    d[c] = x[j];
+    for (int k = 0; k < K; ++k) {
+      double* g = scratch + 2 * k * nj;
+      double* x = g + nj;
+      if (j < nj - 1) x[j] = ratio_back(x[j], g[j], x[j + 1]);
+      change[k] = std::max(change[k], std::abs(x[j] - d[k][c]));
+      d[k][c] = x[j];
+    }
   }
   return change;
 }
 
-// One symmetric sweep (i forward, then backward) of one component: the
-// largest change and the largest |d| after it.
-std::array<double, 2> ImplicitMomentum::symmetric_sweep(const std::vector<double>& diag, const std::vector<double>& r,
-                                                        std::vector<double>& d, double* scratch) const {
+// One symmetric sweep (i forward, then backward) of K components: per
+// component the largest change and the largest |d| after it.
+template <int K>
+std::array<std::array<double, 2>, K> ImplicitMomentum::symmetric_sweep(const Components<const double, K>& diag,
+                                                                      const Components<const double, K>& r,
+                                                                      const Components<double, K>& d,
+                                                                      double* scratch) const {
   const int ni = mesh_->ni, nc = mesh_->cells();
-  double change = 0;
-  for (int i = 0; i < ni; ++i) change = std::max(change, relax_line(i, diag, r, d, scratch));
-  for (int i = ni - 1; i >= 0; --i) change = std::max(change, relax_line(i, diag, r, d, scratch));
-  double size = 0;
-  for (int c = 0; c < nc; ++c) size = std::max(size, std::abs(d[c]));
-  return {change, size};
+  std::array<std::array<double, 2>, K> sweep{};
+  auto relax = [&](int i) {
+    const std::array<double, K> change = relax_lines<K>(i, diag, r, d, scratch);
+    for (int k = 0; k < K; ++k) sweep[k][0] = std::max(sweep[k][0], change[k]);
+  };
+  for (int i = 0; i < ni; ++i) relax(i);
+  for (int i = ni - 1; i >= 0; --i) relax(i);
+  for (int k = 0; k < K; ++k)
+    for (int c = 0; c < nc; ++c) sweep[k][1] = std::max(sweep[k][1], std::abs(d[k][c]));
+  return sweep;
 }
 
 ImplicitSolveReport ImplicitMomentum::solve(const std::vector<double>& ru, const std::vector<double>& rv,
@@ -98,8 +119,15 @@ ImplicitSolveReport ImplicitMomentum::solve(const std::vector<double>& ru, const
     const bool both = omp_get_num_threads() == 1;
     const bool takes_u = both || omp_get_thread_num() == 0, takes_v = both || omp_get_thread_num() == 1;
     for (;;) {
-      if (takes_u) sweep_u = symmetric_sweep(diag_u_, ru, du, scratch_.data());
-      if (takes_v) sweep_v = symmetric_sweep(diag_v_, rv, dv, scratch_.data() + 2 * nj);
+      if (both) {
+        const auto sweep = symmetric_sweep<2>({diag_u_.data(), diag_v_.data()}, {ru.data(), rv.data()},
+                                              {du.data(), dv.data()}, scratch_.data());
+        sweep_u = sweep[0], sweep_v = sweep[1];
+      } else if (takes_u) {
+        sweep_u = symmetric_sweep<1>({diag_u_.data()}, {ru.data()}, {du.data()}, scratch_.data())[0];
+      } else if (takes_v) {
+        sweep_v = symmetric_sweep<1>({diag_v_.data()}, {rv.data()}, {dv.data()}, scratch_.data() + 2 * nj)[0];
+      }
 #pragma omp barrier
       const double change = std::max(sweep_u[0], sweep_v[0]), size = std::max(sweep_u[1], sweep_v[1]);
       const double relative = size > 0 ? change / size : 0.0;

@@ -40,10 +40,17 @@ class ImplicitMomentum {
                             std::vector<double>& dv, double tolerance, int max_sweeps) const;
 
  private:
-  double relax_line(int i, const std::vector<double>& diag, const std::vector<double>& r, std::vector<double>& d,
-                    double* scratch) const;
-  std::array<double, 2> symmetric_sweep(const std::vector<double>& diag, const std::vector<double>& r,
-                                        std::vector<double>& d, double* scratch) const;
+  // K velocity components' fields (u, v), relaxed together on one thread.
+  template <typename T, int K>
+  using Components = std::array<T*, K>;
+  template <int K>
+  std::array<double, K> relax_lines(int i, const Components<const double, K>& diag,
+                                    const Components<const double, K>& r, const Components<double, K>& d,
+                                    double* scratch) const;
+  template <int K>
+  std::array<std::array<double, 2>, K> symmetric_sweep(const Components<const double, K>& diag,
+                                                       const Components<const double, K>& r,
+                                                       const Components<double, K>& d, double* scratch) const;
 
   const FvMesh* mesh_ = nullptr;         // the mesh of the last assemble()
   std::vector<double> diag_u_, diag_v_;  // the radial diagonal carries the hoop term as well
