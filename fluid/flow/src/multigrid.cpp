@@ -258,27 +258,40 @@ void Multigrid::apply(int level, const std::vector<double>& x, std::vector<doubl
 // only multiplies and adds.
 void Multigrid::factor_lines(Level& L) {
   const int ni = L.ni, nj = L.nj, n = ni * nj;
-  L.j_inv.assign(n, 0), L.j_low.assign(n, 0), L.j_ratio.assign(n, 0);
-  L.i_inv.assign(n, 0), L.i_low.assign(n, 0), L.i_ratio.assign(n, 0);
-  std::vector<double> d(std::max(ni, nj)), lo(d.size()), up(d.size());
-  for (int i = 0; i < ni; ++i) {  // eta lines: cells (i, 0..nj-1), coupled through eta faces
-    for (int j = 0; j < nj; ++j) {
-      d[j] = L.diag[i * nj + j];
-      lo[j] = j > 0 ? L.aeta[i * (nj + 1) + j] : 0.0;
-      up[j] = j < nj - 1 ? L.aeta[i * (nj + 1) + j + 1] : 0.0;
+  // Every entry is written below (each line's rows 0..length-1).
+  L.j_inv.resize(n), L.j_low.resize(n), L.j_ratio.resize(n);
+  L.i_inv.resize(n), L.i_low.resize(n), L.i_ratio.resize(n);
+  const int longest = std::max(ni, nj);
+  std::vector<double> rows(6 * longest);  // two lines' d, lo, up
+  // `count` lines of `length` cells: line k's cell m is cell(k, m), coupled to
+  // cell m + 1 through the face coefficient face(k, m + 1); the line's factors
+  // are at k * length. Two lines are factored together.
+  auto factor = [&](int count, int length, auto cell, auto face, std::vector<double>& inv, std::vector<double>& low,
+                    std::vector<double>& ratio) {
+    auto gather = [&](int k, double* d) -> RatioFactors {
+      double *lo = d + longest, *up = lo + longest;
+      for (int m = 0; m < length; ++m) {
+        d[m] = L.diag[cell(k, m)];
+        lo[m] = m > 0 ? face(k, m) : 0.0;
+        up[m] = m < length - 1 ? face(k, m + 1) : 0.0;
+      }
+      const int o = k * length;
+      return {lo, d, up, &inv[o], &low[o], &ratio[o]};
+    };
+    int k = 0;
+    for (; k + 1 < count; k += 2)
+      factor_ratio_pair(length, gather(k, rows.data()), gather(k + 1, rows.data() + 3 * longest));
+    if (k < count) {
+      const RatioFactors f = gather(k, rows.data());
+      factor_ratio(length, f.l, f.d, f.u, f.inv_pivot, f.l_over_pivot, f.g);
     }
-    int o = i * nj;
-    factor_ratio(nj, lo.data(), d.data(), up.data(), &L.j_inv[o], &L.j_low[o], &L.j_ratio[o]);
-  }
-  for (int j = 0; j < nj; ++j) {  // xi lines: cells (0..ni-1, j), coupled through xi faces
-    for (int i = 0; i < ni; ++i) {
-      d[i] = L.diag[i * nj + j];
-      lo[i] = i > 0 ? L.axi[i * nj + j] : 0.0;
-      up[i] = i < ni - 1 ? L.axi[(i + 1) * nj + j] : 0.0;
-    }
-    int o = j * ni;
-    factor_ratio(ni, lo.data(), d.data(), up.data(), &L.i_inv[o], &L.i_low[o], &L.i_ratio[o]);
-  }
+  };
+  // eta lines: cells (i, 0..nj-1), coupled through eta faces
+  factor(ni, nj, [&](int i, int j) { return i * nj + j; }, [&](int i, int j) { return L.aeta[i * (nj + 1) + j]; },
+         L.j_inv, L.j_low, L.j_ratio);
+  // xi lines: cells (0..ni-1, j), coupled through xi faces
+  factor(nj, ni, [&](int j, int i) { return i * nj + j; }, [&](int j, int i) { return L.axi[i * nj + j]; },
+         L.i_inv, L.i_low, L.i_ratio);
 }
 
 // Line Gauss-Seidel on eta line i: the xi neighbours (lines i -+ 1) are the

@@ -163,6 +163,25 @@ inline void factor_ratio(int n, const double* l, const double* d, const double* 
   }
 }
 
+// One system's rows and factors for factor_ratio_pair.
+struct RatioFactors {
+  const double *l, *d, *u;
+  double *inv_pivot, *l_over_pivot, *g;
+};
+
+// factor_ratio of two independent systems of n rows each, row by row
+// together: each system's arithmetic is factor_ratio's (the same bits), and
+// the two chains of divisions overlap instead of waiting on each other.
+inline void factor_ratio_pair(int n, const RatioFactors& a, const RatioFactors& b) {
+  double ga = 0.0, gb = 0.0;
+  for (int j = 0; j < n; ++j) {
+    const double pa = ratio_pivot(a.l[j], a.d[j], ga), pb = ratio_pivot(b.l[j], b.d[j], gb);
+    a.inv_pivot[j] = 1.0 / pa, b.inv_pivot[j] = 1.0 / pb;
+    a.l_over_pivot[j] = a.l[j] * a.inv_pivot[j], b.l_over_pivot[j] = b.l[j] * b.inv_pivot[j];
+    a.g[j] = ga = a.u[j] / pa, b.g[j] = gb = b.u[j] / pb;
+  }
+}
+
 // A right-hand side's row j with the factors of factor_ratio:
 // y_j = s_j / beta_j + (l_j / beta_j) y_(j-1).
 inline double factored_forward(double s, double inv_pivot, double l_over_pivot, double y_before) {
