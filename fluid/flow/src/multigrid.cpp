@@ -31,20 +31,23 @@ void Multigrid::Level::gather_links(const std::vector<double>& x) {
   }
 }
 
-// Lines colour, colour + 2, ... of `count`: interior ones in pairs, the end
-// lines (one neighbour only) alone; {line, -1} for a line alone. The lines of
-// one colour are independent, so the items are shared out among the threads.
-static std::vector<std::array<int, 2>> colour_items(int count, int colour) {
-  std::vector<std::array<int, 2>> items;
+// Lines colour, colour + 2, ... of `count`: interior ones in groups of four
+// (a pair or a single line where fewer are left), the end lines (one
+// neighbour only) alone; -1 fills a group's unused places. The lines of one
+// colour are independent, so the items are shared out among the threads.
+static std::vector<Multigrid::LineGroup> colour_items(int count, int colour) {
+  std::vector<Multigrid::LineGroup> items;
   int k = colour;
   while (k < count) {
-    if (k > 0 && k + 2 < count - 1) {
-      items.push_back({k, k + 2});
-      k += 4;
-    } else {
-      items.push_back({k, -1});
-      k += 2;
-    }
+    const bool interior = k > 0;
+    int size = 0;
+    while (size < 4 && interior && k + 2 * size < count - 1) ++size;
+    if (size == 3) size = 2;  // a pair, then the third line with what follows
+    if (size < 2) size = 1;
+    Multigrid::LineGroup g{-1, -1, -1, -1};
+    for (int m = 0; m < size; ++m) g[m] = k + 2 * m;
+    items.push_back(g);
+    k += 2 * size;
   }
   return items;
 }
@@ -319,31 +322,34 @@ void Multigrid::line_j(Level& L, int i) {
   for (int j = nj - 2; j >= 0; --j) x[j] = ratio_back(x[j], ratio[j], x[j + 1]);
 }
 
-// Two interior eta lines i and k of the same colour (0 < i, k < ni - 1).
-void Multigrid::line_j_pair(Level& L, int i, int k) {
-  const int nj = L.nj, oi = i * nj, ok = k * nj;
-  double *xi = L.x.data() + oi, *xk = L.x.data() + ok;
-  const double *bi = L.b.data() + oi, *bk = L.b.data() + ok;
-  const double *ai = L.axi.data() + oi, *ak = L.axi.data() + ok;
-  const double *inv_i = &L.j_inv[oi], *low_i = &L.j_low[oi], *ratio_i = &L.j_ratio[oi];
-  const double *inv_k = &L.j_inv[ok], *low_k = &L.j_low[ok], *ratio_k = &L.j_ratio[ok];
-  const double* links_i = L.has_links() ? L.link_rhs.data() + oi : nullptr;
-  const double* links_k = L.has_links() ? L.link_rhs.data() + ok : nullptr;
-  double yi = 0, yk = 0;
-  for (int j = 0; j < nj; ++j) {
-    double si = bi[j] + ai[j] * xi[j - nj] + ai[j + nj] * xi[j + nj];
-    double sk = bk[j] + ak[j] * xk[j - nj] + ak[j + nj] * xk[j + nj];
-    if (links_i) si += links_i[j], sk += links_k[j];
-    yi = factored_forward(si, inv_i[j], low_i[j], yi), yk = factored_forward(sk, inv_k[j], low_k[j], yk);
-    xi[j] = yi, xk[j] = yk;
-  }
-  for (int j = nj - 2; j >= 0; --j) {
-    xi[j] = ratio_back(xi[j], ratio_i[j], xi[j + 1]);
-    xk[j] = ratio_back(xk[j], ratio_k[j], xk[j + 1]);
-  }
+// K interior eta lines of the same colour (0 < i < ni - 1) swept together:
+// each line's arithmetic is line_j's (the same bits), and their K elimination
+// chains overlap instead of waiting on each other. An eta line's cells, its
+// xi faces and its factors share the index i * nj + j.
+template <int K>
+void Multigrid::line_j_group(Level& L, const LineGroup& lines) {
+  const int nj = L.nj;
+  double* x = L.x.data();
+  const double *b = L.b.data(), *a = L.axi.data();
+  const double *inv = L.j_inv.data(), *low = L.j_low.data(), *ratio = L.j_ratio.data();
+  const double* links = L.has_links() ? L.link_rhs.data() : nullptr;
+  int o[K];
+  for (int k = 0; k < K; ++k) o[k] = lines[k] * nj;
+  double y[K] = {};
+  for (int j = 0; j < nj; ++j)
+    for (int k = 0; k < K; ++k) {
+      const int c = o[k] + j;
+      double s = b[c] + a[c] * x[c - nj] + a[c + nj] * x[c + nj];
+      if (links) s += links[c];
+      x[c] = y[k] = factored_forward(s, inv[c], low[c], y[k]);
+    }
+  for (int j = nj - 2; j >= 0; --j)
+    for (int k = 0; k < K; ++k) {
+      const int c = o[k] + j;
+      x[c] = ratio_back(x[c], ratio[c], x[c + 1]);
+    }
 }
 
-// The same on xi line j (stride nj in the cell numbering).
 void Multigrid::line_i(Level& L, int j) {
   const int nj = L.nj, ni = L.ni;
   double* x = L.x.data();
@@ -363,54 +369,61 @@ void Multigrid::line_i(Level& L, int j) {
   for (int i = ni - 2; i >= 0; --i) x[i * nj + j] = ratio_back(x[i * nj + j], ratio[i], x[(i + 1) * nj + j]);
 }
 
-// Two interior xi lines j and k of the same colour (0 < j, k < nj - 1).
-void Multigrid::line_i_pair(Level& L, int j, int k) {
+// K interior xi lines of the same colour (0 < j < nj - 1) swept together, as
+// line_j_group: each line's arithmetic is line_i's. Cell (i, j) is i * nj + j,
+// its eta faces i * (nj + 1) + j and + 1, the xi line's factors j * ni + i.
+template <int K>
+void Multigrid::line_i_group(Level& L, const LineGroup& lines) {
   const int nj = L.nj, ni = L.ni;
   double* x = L.x.data();
-  const double* b = L.b.data();
-  const double *inv_j = &L.i_inv[j * ni], *low_j = &L.i_low[j * ni], *ratio_j = &L.i_ratio[j * ni];
-  const double *inv_k = &L.i_inv[k * ni], *low_k = &L.i_low[k * ni], *ratio_k = &L.i_ratio[k * ni];
+  const double *b = L.b.data(), *a = L.aeta.data();
+  const double *inv = L.i_inv.data(), *low = L.i_low.data(), *ratio = L.i_ratio.data();
   const double* links = L.has_links() ? L.link_rhs.data() : nullptr;
-  double yj = 0, yk = 0;
-  for (int i = 0; i < ni; ++i) {
-    const int cj = i * nj + j, ck = i * nj + k;
-    const double* a = L.aeta.data() + i * (nj + 1);
-    double sj = b[cj] + a[j] * x[cj - 1] + a[j + 1] * x[cj + 1];
-    double sk = b[ck] + a[k] * x[ck - 1] + a[k + 1] * x[ck + 1];
-    if (links) sj += links[cj], sk += links[ck];
-    yj = factored_forward(sj, inv_j[i], low_j[i], yj), yk = factored_forward(sk, inv_k[i], low_k[i], yk);
-    x[cj] = yj, x[ck] = yk;
-  }
-  for (int i = ni - 2; i >= 0; --i) {
-    x[i * nj + j] = ratio_back(x[i * nj + j], ratio_j[i], x[(i + 1) * nj + j]);
-    x[i * nj + k] = ratio_back(x[i * nj + k], ratio_k[i], x[(i + 1) * nj + k]);
-  }
+  double y[K] = {};
+  for (int i = 0; i < ni; ++i)
+    for (int k = 0; k < K; ++k) {
+      const int j = lines[k], c = i * nj + j, f = j * ni + i, e = i * (nj + 1) + j;
+      double s = b[c] + a[e] * x[c - 1] + a[e + 1] * x[c + 1];
+      if (links) s += links[c];
+      x[c] = y[k] = factored_forward(s, inv[f], low[f], y[k]);
+    }
+  for (int i = ni - 2; i >= 0; --i)
+    for (int k = 0; k < K; ++k) {
+      const int j = lines[k], c = i * nj + j, f = j * ni + i;
+      x[c] = ratio_back(x[c], ratio[f], x[c + nj]);
+    }
 }
 
-// The lines of one colour, its items (pairs and single lines), shared out
-// among the threads. With links, their terms are gathered first from the
-// iterate before the colour, so that the lines of the colour stay independent.
-template <class Single, class Pair>
-static void colour_lines(Multigrid::Level& L, const std::vector<std::array<int, 2>>& items,
-                         Single single, Pair pair) {
+// The lines of one colour, its items (groups of four or two and single
+// lines), shared out among the threads. With links, their terms are gathered
+// first from the iterate before the colour, so that the lines of the colour
+// stay independent.
+template <class Single, class Pair, class Four>
+static void colour_lines(Multigrid::Level& L, const std::vector<Multigrid::LineGroup>& items, Single single,
+                         Pair pair, Four four) {
   if (L.has_links()) L.gather_links(L.x);
   const int n_items = static_cast<int>(items.size());
 #pragma omp for schedule(static)
   for (int n = 0; n < n_items; ++n) {
-    if (items[n][1] < 0) single(items[n][0]);
+    const Multigrid::LineGroup& g = items[n];
+    if (g[1] < 0) single(g[0]);
+    else if (g[2] < 0)
+      pair(g);
     else
-      pair(items[n][0], items[n][1]);
+      four(g);
   }
 }
 
 void Multigrid::eta_lines(Level& L, int colour) {
   colour_lines(
-      L, L.eta_items[colour], [&](int i) { line_j(L, i); }, [&](int i, int k) { line_j_pair(L, i, k); });
+      L, L.eta_items[colour], [&](int i) { line_j(L, i); }, [&](const LineGroup& g) { line_j_group<2>(L, g); },
+      [&](const LineGroup& g) { line_j_group<4>(L, g); });
 }
 
 void Multigrid::xi_lines(Level& L, int colour) {
   colour_lines(
-      L, L.xi_items[colour], [&](int j) { line_i(L, j); }, [&](int j, int k) { line_i_pair(L, j, k); });
+      L, L.xi_items[colour], [&](int j) { line_i(L, j); }, [&](const LineGroup& g) { line_i_group<2>(L, g); },
+      [&](const LineGroup& g) { line_i_group<4>(L, g); });
 }
 
 // Zebra line Gauss-Seidel: eta lines (even, odd colour), then xi lines; the

@@ -47,6 +47,9 @@ class Multigrid {
   void apply(const std::vector<double>& x, std::vector<double>& y) const { apply_operator(x, y); }
   int levels() const { return static_cast<int>(levels_.size()); }
 
+  // Lines of one colour that the smoother sweeps together; -1 where unused.
+  using LineGroup = std::array<int, 4>;
+
   // The hierarchy's levels (public for the smoother's helpers in multigrid.cpp).
   struct Level {
     int ni = 0, nj = 0;
@@ -59,8 +62,9 @@ class Multigrid {
     // Transfer to the next coarser level: the parent of fine line i is i / 2, and
     // near_i[i] the parent line nearer to it on the other side (j likewise).
     std::vector<int> near_i, near_j;
-    // The lines of each colour as the smoother takes them: pairs {i, k} and single lines {i, -1}.
-    std::vector<std::array<int, 2>> eta_items[2], xi_items[2];
+    // The lines of each colour as the smoother takes them: groups of four or two
+    // and single lines ({i, -1, -1, -1}).
+    std::vector<LineGroup> eta_items[2], xi_items[2];
     // Links by cell (compressed rows: partners of cell c are link_cell[link_start[c] .. link_start[c+1]]).
     std::vector<int> link_start, link_cell;
     std::vector<double> link_k, link_rhs;
@@ -81,8 +85,10 @@ class Multigrid {
   void line_j(Level& L, int i);
   void line_i(Level& L, int j);
   static void add_links(const Level& L, const std::vector<double>& x, std::vector<double>& y);
-  void line_j_pair(Level& L, int i, int k);
-  void line_i_pair(Level& L, int j, int k);
+  template <int K>
+  void line_j_group(Level& L, const LineGroup& lines);
+  template <int K>
+  void line_i_group(Level& L, const LineGroup& lines);
   void eta_lines(Level& L, int colour);
   void xi_lines(Level& L, int colour);
   void vcycle(int level);
