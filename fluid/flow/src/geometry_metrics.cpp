@@ -11,13 +11,16 @@ namespace cosim::flow {
 double polygon_volume(const double* x, const double* y, int n, Geometry geometry) {
   // Green's theorem, edge by edge: area = sum (x_k y_k+1 - x_k+1 y_k) / 2 and
   // first moment about the axis = sum (x_k + x_k+1)(x_k y_k+1 - x_k+1 y_k) / 6.
+  // The sum is divided once, not term by term: a division costs as much as the
+  // rest of an edge, and this runs for every face and cell at every step.
+  const bool axi = geometry == Geometry::Axisymmetric;
   double sum = 0.0;
   for (int k = 0; k < n; ++k) {
     int l = k + 1 == n ? 0 : k + 1;
     double cross = x[k] * y[l] - x[l] * y[k];
-    sum += geometry == Geometry::Axisymmetric ? (x[k] + x[l]) * cross / 6.0 : cross / 2.0;
+    sum += axi ? (x[k] + x[l]) * cross : cross;
   }
-  return sum;
+  return axi ? sum / 6.0 : sum / 2.0;
 }
 
 Side FvMesh::side(int f, int* k) const {
@@ -82,8 +85,9 @@ void update_mesh(const StructuredGrid& g, FvMesh& m) {
       for (int k = 0; k < 4; ++k) {
         int l = k == 3 ? 0 : k + 1;
         double cross = x[k] * y[l] - x[l] * y[k];
-        area += cross / 2, mx += (x[k] + x[l]) * cross / 6, my += (y[k] + y[l]) * cross / 6;
+        area += cross, mx += (x[k] + x[l]) * cross, my += (y[k] + y[l]) * cross;
       }
+      area /= 2, mx /= 6, my /= 6;
       int c = m.cell(i, j);
       if (!(area > 0))
         throw std::runtime_error("fluid mesh: cell (" + std::to_string(i) + ", " + std::to_string(j) +
