@@ -76,13 +76,21 @@ void limit(const FvMesh& m, const Fields<K>& F) {
         for (double v : q) lo = std::min(lo, v), hi = std::max(hi, v);
         double& gx = (*F.gx[k])[c];
         double& gy = (*F.gy[k])[c];
-        double psi = 1.0;
+        // psi = min(1, min over the faces of (hi - phi) / delta where delta > 0 and
+        // of (lo - phi) / delta where delta < 0): with hi - phi >= 0 >= lo - phi
+        // the smallest ratios are those of the largest rise and the deepest fall,
+        // and a correctly rounded quotient is monotonic in its divisor, so two
+        // divisions give the four's minimum to the bit.
+        double rise = 0.0, fall = 0.0;
         for (int n = 0; n < 4; ++n) {
           const double delta = gx * dx[n] + gy * dy[n];
-          if (delta > 0) psi = std::min(psi, (hi - phi[c]) / delta);
-          else if (delta < 0)
-            psi = std::min(psi, (lo - phi[c]) / delta);
+          if (delta > rise) rise = delta;
+          else if (delta < fall)
+            fall = delta;
         }
+        double psi = 1.0;
+        if (rise > 0) psi = std::min(psi, (hi - phi[c]) / rise);
+        if (fall < 0) psi = std::min(psi, (lo - phi[c]) / fall);
         gx *= psi, gy *= psi;
       }
     }
