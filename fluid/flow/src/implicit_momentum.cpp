@@ -117,7 +117,7 @@ ImplicitSolveReport ImplicitMomentum::solve(const std::vector<double>& ru, const
   const int threads = std::min(2, compute_threads());
   run_parallel(threads, [&] {
     const bool both = omp_get_num_threads() == 1;
-    const bool takes_u = both || omp_get_thread_num() == 0, takes_v = both || omp_get_thread_num() == 1;
+    const bool takes_u = omp_get_thread_num() == 0, takes_v = omp_get_thread_num() == 1;
     for (;;) {
       if (both) {
         const auto sweep = symmetric_sweep<2>({diag_u_.data(), diag_v_.data()}, {ru.data(), rv.data()},

@@ -283,11 +283,8 @@ void Multigrid::factor_lines(Level& L) {
     };
     int k = 0;
     for (; k + 1 < count; k += 2)
-      factor_ratio_pair(length, gather(k, rows.data()), gather(k + 1, rows.data() + 3 * longest));
-    if (k < count) {
-      const RatioFactors f = gather(k, rows.data());
-      factor_ratio(length, f.l, f.d, f.u, f.inv_pivot, f.l_over_pivot, f.g);
-    }
+      factor_ratio<2>(length, {gather(k, rows.data()), gather(k + 1, rows.data() + 3 * longest)});
+    if (k < count) factor_ratio<1>(length, {gather(k, rows.data())});
   };
   // eta lines: cells (i, 0..nj-1), coupled through eta faces
   factor(ni, nj, [&](int i, int j) { return i * nj + j; }, [&](int i, int j) { return L.aeta[i * (nj + 1) + j]; },

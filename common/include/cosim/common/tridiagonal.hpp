@@ -27,6 +27,8 @@
 // Header-only: these are the inner loops of the line solvers, to be inlined.
 #pragma once
 
+#include <array>
+
 namespace cosim {
 
 template <int K>
@@ -149,37 +151,34 @@ inline void ratio_row(double l, double d, double u, double s, double g_before, d
 // The back substitution x_j = y_j + g_j x_(j+1).
 inline double ratio_back(double y, double g, double x_after) { return y + g * x_after; }
 
-// The ratio form's factors of rows 0..n-1, for many right-hand sides: per row
-// 1 / beta_j, l_j / beta_j and g_j (l[0] multiplies a zero: the first row's
-// pivot is d_0).
-inline void factor_ratio(int n, const double* l, const double* d, const double* u, double* inv_pivot,
-                         double* l_over_pivot, double* g) {
-  double g_before = 0.0;
-  for (int j = 0; j < n; ++j) {
-    const double pivot = ratio_pivot(l[j], d[j], g_before);
-    inv_pivot[j] = 1.0 / pivot;
-    l_over_pivot[j] = l[j] * inv_pivot[j];
-    g[j] = g_before = u[j] / pivot;
-  }
-}
-
-// One system's rows and factors for factor_ratio_pair.
+// One system's rows and the ratio form's factors of them (factor_ratio).
 struct RatioFactors {
   const double *l, *d, *u;
   double *inv_pivot, *l_over_pivot, *g;
 };
 
-// factor_ratio of two independent systems of n rows each, row by row
-// together: each system's arithmetic is factor_ratio's (the same bits), and
-// the two chains of divisions overlap instead of waiting on each other.
-inline void factor_ratio_pair(int n, const RatioFactors& a, const RatioFactors& b) {
-  double ga = 0.0, gb = 0.0;
-  for (int j = 0; j < n; ++j) {
-    const double pa = ratio_pivot(a.l[j], a.d[j], ga), pb = ratio_pivot(b.l[j], b.d[j], gb);
-    a.inv_pivot[j] = 1.0 / pa, b.inv_pivot[j] = 1.0 / pb;
-    a.l_over_pivot[j] = a.l[j] * a.inv_pivot[j], b.l_over_pivot[j] = b.l[j] * b.inv_pivot[j];
-    a.g[j] = ga = a.u[j] / pa, b.g[j] = gb = b.u[j] / pb;
-  }
+// The ratio form's factors of rows 0..n-1 of K independent systems, for many
+// right-hand sides: per row 1 / beta_j, l_j / beta_j and g_j (l[0] multiplies
+// a zero: the first row's pivot is d_0). The systems go row by row together:
+// each one's arithmetic is what it is alone (the same bits), and their chains
+// of divisions overlap instead of waiting on each other.
+template <int K>
+inline void factor_ratio(int n, const std::array<RatioFactors, K>& systems) {
+  std::array<double, K> g_before{};
+  for (int j = 0; j < n; ++j)
+    for (int k = 0; k < K; ++k) {
+      const RatioFactors& s = systems[k];
+      const double pivot = ratio_pivot(s.l[j], s.d[j], g_before[k]);
+      s.inv_pivot[j] = 1.0 / pivot;
+      s.l_over_pivot[j] = s.l[j] * s.inv_pivot[j];
+      s.g[j] = g_before[k] = s.u[j] / pivot;
+    }
+}
+
+// One system.
+inline void factor_ratio(int n, const double* l, const double* d, const double* u, double* inv_pivot,
+                         double* l_over_pivot, double* g) {
+  factor_ratio<1>(n, {RatioFactors{l, d, u, inv_pivot, l_over_pivot, g}});
 }
 
 // A right-hand side's row j with the factors of factor_ratio:
