@@ -44,7 +44,10 @@ class FluidStrategy {
   virtual void record() = 0;
   // Opens window w, which starts with the converged loads dp; returns the
   // loads of its first iteration.
-  virtual std::vector<double> open(FluidAdapter& solver, const TimeWindow& w, const std::vector<double>& dp) = 0;
+  virtual std::vector<double> open(const TimeWindow& w, const std::vector<double>& dp) = 0;
+  // The first LOADS of the window is sent and the solver is still at the
+  // window's start (implicit: its checkpoint, saved while the structure solves).
+  virtual void opened(FluidAdapter& solver) = 0;
   // Adds the scheme's fields to the LOADS of iteration w.iteration and to the BYE.
   virtual void stamp_loads(proto::Message& loads, const TimeWindow& w) const = 0;
   virtual void stamp_bye(proto::Message& bye) const = 0;

@@ -13,7 +13,8 @@ class ExplicitFluid : public FluidStrategy {
   void require(const FluidAdapter&) const override {}
   void create_records(Recorder&) override {}
   void record() override {}
-  std::vector<double> open(FluidAdapter&, const TimeWindow&, const std::vector<double>& dp) override { return dp; }
+  std::vector<double> open(const TimeWindow&, const std::vector<double>& dp) override { return dp; }
+  void opened(FluidAdapter&) override {}
   void stamp_loads(proto::Message&, const TimeWindow&) const override {}
   void stamp_bye(proto::Message&) const override {}
   void check_reply(Participant&, const proto::Message&, const TimeWindow&) const override {}

@@ -1,15 +1,16 @@
 // The coupling engine of the fluid side: one loop over time windows for every
 // scheme (coupling_strategy.hpp). The fluid owns the time step and the end of
 // the run; per window:
-//   open     choose dt (PROTOCOL.md §6), record the window's start, and let
-//            the scheme prepare (implicit: checkpoint, first iterate);
-//   iterate  send LOADS -> receive STATE -> (repeat: restore) advance the flow
+//   open     choose dt (PROTOCOL.md §6) and the first iterate's loads;
+//   iterate  send LOADS -> (first iteration: record the window's start and
+//            let the scheme prepare, implicit: checkpoint, while the structure
+//            solves) -> receive STATE -> (repeat: restore) advance the flow
 //            -> the scheme judges the new loads (convergence, acceleration);
 //   close    the new loads and state are those of the next window's start;
 // and after the last window BYE with the final loads.
 //
 // Restart checkpoints (checkpoints.hpp) are written at a due window's start,
-// before its record row and its first LOADS: the window, the loads and state
+// before its first LOADS and its record row: the window, the loads and state
 // at its start, the initial state (start() is given it again on a restart),
 // the scheme's and the solver's state. A restarted run loads them after
 // start() and goes on from that window.
@@ -86,13 +87,17 @@ SchemeSummary run_fluid_side(const SchemeContext& c, FluidAdapter& solver) {
     solver_clock.start();
     w.dt = last ? 0.0 : next_time_step(solver.stable_dt(), c.run, w.t, w.step);
     solver_clock.stop();
-    if (last || record_due(w.step, c.run)) {
+    // The window start's records: written while the structure solves the
+    // first iteration (below), or here after the last window.
+    auto record_window_start = [&] {
+      if (!last && !record_due(w.step, c.run)) return;
       record.append(w.step, w.t, w.dt, state, dp);
       scheme->record();
       solver.record(w.step, w.t);
       c.recorder.end_step();
-    }
+    };
     if (last) {
+      record_window_start();
       c.recorder.flush();
       proto::Message bye = loads_message(MessageType::Bye, w.step, w.t, 0.0, dp);
       scheme->stamp_bye(bye);
@@ -104,7 +109,7 @@ SchemeSummary run_fluid_side(const SchemeContext& c, FluidAdapter& solver) {
     }
     w.open = true;
     w.iteration = 0;
-    std::vector<double> x = scheme->open(solver, w, dp), x_tilde;
+    std::vector<double> x = scheme->open(w, dp), x_tilde;
     InterfaceState trial;
 
     // Iterate.
@@ -113,6 +118,14 @@ SchemeSummary run_fluid_side(const SchemeContext& c, FluidAdapter& solver) {
       scheme->stamp_loads(loads, w);
       coupling_clock.start();
       link.send(std::move(loads));
+      if (w.iteration == 0) {
+        // What the window's start needs and the structure does not wait for;
+        // the flow is still at the start: nothing changes before the STATE.
+        coupling_clock.stop();
+        record_window_start();
+        scheme->opened(solver);
+        coupling_clock.start();
+      }
       proto::Message reply = link.receive_step({MessageType::State}, w.step + 1, w.t + w.dt, w.dt);
       coupling_clock.stop();
       scheme->check_reply(link, reply, w);

@@ -42,10 +42,10 @@ class ImplicitFluid : public FluidStrategy {
   void create_records(Recorder& recorder) override { record_ = std::make_unique<IterationRecord>(recorder); }
   void record() override { record_->append(last_iterations_, last_residual_); }
 
-  std::vector<double> open(FluidAdapter& solver, const TimeWindow& w, const std::vector<double>& dp) override {
-    solver.save_checkpoint();
+  std::vector<double> open(const TimeWindow& w, const std::vector<double>& dp) override {
     return extrapolation_.first_iterate(dp, w.dt);
   }
+  void opened(FluidAdapter& solver) override { solver.save_checkpoint(); }
 
   void stamp_loads(Message& loads, const TimeWindow& w) const override {
     loads.iteration = w.iteration;
