@@ -9,6 +9,9 @@ namespace cosim::structure {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kMaxIterations = 60;
+constexpr double kStepTolerance = 1e-8;  // the last Newton step, relative to psi
+constexpr double kRotationStep = 1e-3;   // [rad] sin, cos updated by angle addition up to this step
+constexpr double kRotationAngle = 0.25;  // [rad] ... and from this angle on
 }  // namespace
 
 namespace {
@@ -28,6 +31,30 @@ double psi_minus_sin(double psi, double sin_psi) {
   }
   return psi - sin_psi;
 }
+
+// sin and cos for 0 <= psi <= kRotationAngle by their Taylor series to psi^13 and
+// psi^14: the first terms left out are below 1e-20 of the sums; cheaper than
+// the library's sincos.
+void small_angle_sin_cos(double psi, double& sin_psi, double& cos_psi) {
+  const double p2 = psi * psi;
+  // Horner in psi^2 with the coefficients (-1)^k / (2k+1)! and (-1)^k / (2k)!.
+  constexpr double sin_coeff[] = {1.0 / 6227020800.0, -1.0 / 39916800.0, 1.0 / 362880.0, -1.0 / 5040.0,
+                                  1.0 / 120.0,        -1.0 / 6.0,        1.0};
+  constexpr double cos_coeff[] = {-1.0 / 87178291200.0, 1.0 / 479001600.0, -1.0 / 3628800.0, 1.0 / 40320.0,
+                                  -1.0 / 720.0,         1.0 / 24.0,        -0.5,             1.0};
+  double s = sin_coeff[0], c = cos_coeff[0];
+  for (int k = 1; k < 7; ++k) s = s * p2 + sin_coeff[k];
+  for (int k = 1; k < 8; ++k) c = c * p2 + cos_coeff[k];
+  sin_psi = psi * s;
+  cos_psi = c;
+}
+
+// sin and cos of an iterate: the series at small angles, else the library.
+void sin_cos(double psi, double& sin_psi, double& cos_psi) {
+  if (psi <= kRotationAngle) small_angle_sin_cos(psi, sin_psi, cos_psi);
+  else
+    sin_psi = std::sin(psi), cos_psi = std::cos(psi);
+}
 }  // namespace
 
 double psi_minus_sin(double psi) { return psi_minus_sin(psi, std::sin(psi)); }
@@ -40,7 +67,7 @@ BulgeSolution solve_bulge_angle(double w, double c, double dp, double hoop_stiff
     // gore is a closed loop, psi = pi. The tension is the c -> 0 limit of the
     // general solution below, |dp| w / (2 (pi - kappa)).
     const double kappa = std::min(adp * w / (2.0 * hoop_stiffness), kMaxHoopStrainParameter);
-    out.psi = kPi;
+    out.psi = kPi, out.sin_psi = 0.0, out.cos_psi = -1.0;
     out.tension = adp * w / (2.0 * (kPi - kappa));
     return out;
   }
@@ -73,9 +100,17 @@ BulgeSolution solve_bulge_angle(double w, double c, double dp, double hoop_stiff
     psi = std::min(kPi, std::sqrt(6.0 * a / rho) + std::cbrt(6.0 * kappa / rho) + 1e-3);
   }
   if (adp == 0.0) psi = std::max(psi, std::sqrt(6.0 * (rho - 1.0) / rho));  // keep off the trivial root 0
+  // sin and cos of each iterate: at the start, after a long step and at
+  // small angles by sin_cos; after a short step delta to psi >=
+  // kRotationAngle, by the angle-addition formulas with the series of
+  // sin(delta) and cos(delta), exact to rounding for |delta| <= kRotationStep
+  // (the first term left out, delta^6 / 720, is below 2e-19). Their error is
+  // absolute, a few 1e-17: relative to sin(psi) within 1e-15 from
+  // kRotationAngle on (the tension divides by it).
+  double sin_psi, cos_psi;
+  sin_cos(psi, sin_psi, cos_psi);
   int it = 0;
   for (; it < kMaxIterations; ++it) {
-    const double sin_psi = std::sin(psi), cos_psi = std::cos(psi);
     const double gv = g(psi, sin_psi);
     if (gv == 0.0) break;
     const double dg = 1.0 - rho * cos_psi;
@@ -87,19 +122,31 @@ BulgeSolution solve_bulge_angle(double w, double c, double dp, double hoop_stiff
       if (next > kPi) next = kPi;
       if (next <= 0.0) next = 0.5 * psi;  // cannot happen from the right; kept as a guard
     }
-    const double step = std::abs(next - psi);
+    const double delta = next - psi;
+    if (std::abs(delta) <= kRotationStep && next >= kRotationAngle) {
+      const double d2 = delta * delta;
+      const double cos_d = 1.0 - d2 * (0.5 - d2 / 24.0), sin_d = delta * (1.0 - d2 * (1.0 / 6.0 - d2 / 120.0));
+      const double s = sin_psi * cos_d + cos_psi * sin_d;
+      cos_psi = cos_psi * cos_d - sin_psi * sin_d;
+      sin_psi = s;
+    } else {
+      sin_cos(next, sin_psi, cos_psi);
+    }
     psi = next;
-    if (step <= 1e-12 * psi) {  // quadratic convergence: the error is now ~(1e-12)^2 psi
+    // Quadratic convergence: the error left after a step delta is about
+    // (g'' / 2 g') delta^2, below 1e-16 psi once |delta| <= 1e-8 psi.
+    if (std::abs(delta) <= kStepTolerance * psi) {
       ++it;
       break;
     }
   }
   out.psi = psi;
+  out.sin_psi = sin_psi, out.cos_psi = cos_psi;
   out.iterations = it;
   if (adp == 0.0) {
     out.tension = 0.0;  // slack gore
   } else if (psi <= 0.5 * kPi) {
-    out.tension = adp * c / (2.0 * std::sin(psi));  // T = dp r_b, r_b = c / (2 sin psi)
+    out.tension = adp * c / (2.0 * sin_psi);  // T = dp r_b, r_b = c / (2 sin psi)
   } else {
     // Same value, well conditioned near pi: at the root sin(psi) = (psi - kappa) c / w.
     out.tension = adp * w / (2.0 * (psi - kappa));

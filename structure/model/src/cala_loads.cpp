@@ -27,7 +27,7 @@ CalaLoad cala_load_per_length(double dp, double radius, double gore_width, doubl
   out.fr = dp * chord * cos_h * nx;
   out.fy = dp * chord * ny;
   // Hoop pull of the two horizontal members' chord-wise tension components.
-  out.fr -= 2.0 * out.bulge.tension * std::cos(out.bulge.psi) * sin_h;
+  out.fr -= 2.0 * out.bulge.tension * out.bulge.cos_psi * sin_h;
   return out;
 }
 

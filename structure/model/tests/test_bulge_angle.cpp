@@ -120,3 +120,27 @@ TEST(BulgeAngle, NeverNaNNorUnbounded) {
         }
   EXPECT_EQ(cases, 4 * 10 * 8 * 4);
 }
+
+TEST(BulgeAngle, ReturnsTheSineAndCosineOfItsRoot) {
+  // The solver carries sin and cos of its iterates (series at small angles,
+  // angle addition after short steps): they must be those of the root it
+  // returns, to rounding, from any start and at every scale of psi.
+  double worst_sin = 0, worst_cos = 0;
+  int cases = 0;
+  for (double ratio : {1.3, 1.0, 0.999})
+    for (double psi : {1e-6, 1e-3, 0.1, 0.2499, 0.2501, 0.7, 1.5, 2.5, 3.1})
+      for (double guess : {-1.0, 0.9 * psi, psi * (1 + 1e-7), std::min(3.0, 1.5 * psi)}) {
+        const double c = 0.15, w = ratio * c, dp = pressure_for(psi, w, c);
+        if (!(dp > 0.0) || dp * w / (2 * kEh) > kMaxHoopStrainParameter) continue;
+        const BulgeSolution s = solve_bulge_angle(w, c, dp, kEh, guess);
+        worst_sin = std::max(worst_sin, std::abs(s.sin_psi / std::sin(s.psi) - 1.0));
+        worst_cos = std::max(worst_cos, std::abs(s.cos_psi - std::cos(s.psi)));
+        ++cases;
+      }
+  EXPECT_EQ(cases, 60);  // the slack gore has no root with dp > 0 below its own angle
+  EXPECT_LT(worst_sin, 2e-15);
+  EXPECT_LT(worst_cos, 1e-15);
+  const BulgeSolution axis = solve_bulge_angle(0.2, 0.0, 10.0, kEh);  // the closed loop at the axis
+  EXPECT_EQ(axis.sin_psi, 0.0);
+  EXPECT_EQ(axis.cos_psi, -1.0);
+}

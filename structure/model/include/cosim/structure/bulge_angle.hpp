@@ -20,6 +20,7 @@ namespace cosim::structure {
 
 struct BulgeSolution {
   double psi = 0.0;      // bulge half-angle [rad], in [0, pi]
+  double sin_psi = 0.0, cos_psi = 1.0;  // of psi, to rounding
   double tension = 0.0;  // horizontal-member tension per unit radial length [N/m], >= 0
   int iterations = 0;    // Newton iterations taken
 };
