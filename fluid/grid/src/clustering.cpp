@@ -82,17 +82,21 @@ double log_geometric_ratio(double first, double length, int cells, double log_gu
   // Safeguarded Newton on log(sum) - log(target) (nearly linear in log r) on
   // the bracket [lo, hi] (bisection when a step leaves it), to a step of 1e-14: a few expm1 calls instead of the
   // ~60 of plain bisection (this runs for every column at every solve).
-  auto slope = [&](double lr) {  // d sum / d lr, by the quotient rule
-    const double em = std::expm1(lr), en = std::expm1(cells * lr);
-    return (cells * (en + 1.0) * em - en * (em + 1.0)) / (em * em);
-  };
+  // d sum / d lr by the quotient rule: (n (en + 1) em - en (em + 1)) / em^2,
+  // em = expm1(lr), en = expm1(n lr).
   // Start: sum ~ n exp((n - 1) lr / 2) for small lr.
   double lr = log_guess > lo && log_guess < hi ? log_guess : 2.0 * std::log(target / cells) / (cells - 1);
   if (!(lr > lo && lr < hi)) lr = 0.5 * (lo + hi);
   for (int k = 0; k < 200; ++k) {
-    const double sl = sum(lr), f = std::log(sl / target);
+    // sum(lr) and its slope from one pair of expm1 values.
+    double sl = static_cast<double>(cells), d = 0.0;
+    if (std::abs(lr) >= 1e-12) {
+      const double em = std::expm1(lr), en = std::expm1(cells * lr);
+      sl = en / em;
+      if (std::abs(lr) >= 1e-6) d = (cells * (en + 1.0) * em - en * (em + 1.0)) / (em * em) / sl;
+    }
+    const double f = std::log(sl / target);
     (f < 0 ? lo : hi) = lr;
-    const double d = std::abs(lr) < 1e-6 ? 0.0 : slope(lr) / sl;
     double next = d > 0 ? lr - f / d : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     const bool done = std::abs(next - lr) <= 1e-14 * std::max(1.0, std::abs(lr)) || !(hi > lo);

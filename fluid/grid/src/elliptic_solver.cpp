@@ -34,8 +34,13 @@ constexpr int kCoarsePeriod = 5;
 // solution the linearisation does not hold.
 constexpr double kCoarseTrust = 0.25;
 // Coarse-grid rebuild: after this wall displacement (first cells, relative to
-// the far-field centre) or this many sweeps since the last build.
-constexpr double kRebuildWallShift = 2.0;
+// the far-field centre) or this many sweeps since the last build. Six first
+// cells are still a small part of a coarse cell (about a tenth of the grid
+// across): the C-9's fluid solver takes 3.5 % less time than with two, and the
+// most sweeps of an update in the scripted inflation are the same (38; twelve
+// first cells: 48).
+
+constexpr double kRebuildWallShift = 6.0;
 constexpr int kRebuildSweeps = 100;
 // The coarse model leaves out the controls' influence where their decay
 // factor is below this (the coupling would widen the coarse band for nothing).
