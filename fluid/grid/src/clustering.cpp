@@ -80,7 +80,7 @@ double log_geometric_ratio(double first, double length, int cells, double log_gu
   };
   while (sum(hi) < target) hi *= 2.0;
   // Safeguarded Newton on log(sum) - log(target) (nearly linear in log r) on
-  // the bracket [lo, hi] (bisection when a step leaves it), to a step of 1e-14: a few expm1 calls instead of the
+  // the bracket [lo, hi] (bisection when a step leaves it): a few expm1 calls instead of the
   // ~60 of plain bisection (this runs for every column at every solve).
   // d sum / d lr by the quotient rule: (n (en + 1) em - en (em + 1)) / em^2,
   // em = expm1(lr), en = expm1(n lr).
@@ -98,8 +98,12 @@ double log_geometric_ratio(double first, double length, int cells, double log_gu
     const double f = std::log(sl / target);
     (f < 0 ? lo : hi) = lr;
     double next = d > 0 ? lr - f / d : 0.5 * (lo + hi);
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    const bool done = std::abs(next - lr) <= 1e-14 * std::max(1.0, std::abs(lr)) || !(hi > lo);
+    bool newton = d > 0;
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi), newton = false;
+    // Newton's error after a step is about (F'' / 2 F') step^2 with F = log sum
+    // nearly linear in lr: below 1e-17 once the step is 1e-9. Bisection to 1e-14.
+    const double step = std::abs(next - lr) / std::max(1.0, std::abs(lr));
+    const bool done = step <= (newton ? 1e-9 : 1e-14) || !(hi > lo);
     lr = next;
     if (done) break;
   }

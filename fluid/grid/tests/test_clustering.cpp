@@ -34,3 +34,18 @@ TEST(GeometricRatio, SumsToTheLength) {
     EXPECT_NEAR(sum, length, 1e-9 * length);
   }
 }
+
+TEST(GeometricRatio, NewtonFromAnyStartReachesRounding) {
+  // The eta lines' stretching is solved at every grid update from the last
+  // root: cold and warm starts must both give the ratio to rounding.
+  for (double length : {0.59, 0.6, 0.61, 6.0, 30.0}) {
+    const double cold = log_geometric_ratio(0.01, length, 60, NAN);
+    for (double guess : {cold, cold * (1 + 1e-6), cold * (1 - 1e-3), cold * 1.5, 0.5 * cold}) {
+      const double lr = log_geometric_ratio(0.01, length, 60, guess);
+      // sum_k r^k = expm1(60 lr) / expm1(lr), exact in long double to well below 1e-15.
+      const long double sum = lr == 0.0 ? 60.0L : std::expm1(60.0L * lr) / std::expm1(static_cast<long double>(lr));
+      EXPECT_NEAR(static_cast<double>(sum * 0.01L / length), 1.0, 4e-15) << length << " from " << guess;
+      EXPECT_NEAR(lr, cold, 1e-14 * std::max(1.0, std::abs(cold))) << length << " from " << guess;
+    }
+  }
+}
