@@ -1,6 +1,8 @@
 // One ALE time step: grid motion, predictor, projection, guard. See ale_solver.hpp.
 #include "cosim/flow/ale_solver.hpp"
 
+#include "cosim/common/reduction.hpp"
+
 #include "cosim/flow/divergence_guard.hpp"
 #include "cosim/flow/gradients.hpp"
 #include "cosim/flow/grid_motion.hpp"
@@ -144,9 +146,7 @@ void AleFlowSolver::project(double dt_over_rho, std::vector<double>& q, StepRepo
   const int nc = mesh_.cells();
   rhs_.resize(nc);
   for (int c = 0; c < nc; ++c) rhs_[c] = -div_[c];
-  double reference = 0;
-  for (double F : flux_) reference += F * F;
-  reference = std::sqrt(reference);
+  const double reference = std::sqrt(dot_product(flux_.data(), flux_.data(), flux_.size()));
   if (!operator_current_ || porous) {
     pressure_solver_.set_operator(mesh_, links);
     operator_current_ = !porous;

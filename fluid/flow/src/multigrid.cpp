@@ -1,6 +1,7 @@
 // Geometric multigrid V-cycle and preconditioned CG, see multigrid.hpp.
 #include "multigrid.hpp"
 
+#include "cosim/common/reduction.hpp"
 #include "cosim/common/threads.hpp"
 #include "cosim/common/tridiagonal.hpp"
 
@@ -522,23 +523,19 @@ void Multigrid::precondition(const std::vector<double>& r, std::vector<double>& 
   });
 }
 
-// p . q: on one thread the plain sum in index order; on more, fixed blocks
-// summed in block order, so that the result does not depend on how many.
+// p . q: on one thread dot_product's lanes (cosim/common/reduction.hpp); on
+// more, fixed blocks summed in block order, so that the result does not
+// depend on how many.
 double Multigrid::dot(const std::vector<double>& p, const std::vector<double>& q) {
   const int n = static_cast<int>(p.size()), threads = compute_threads();
-  if (threads == 1) {
-    double s = 0;
-    for (int k = 0; k < n; ++k) s += p[k] * q[k];
-    return s;
-  }
+  if (threads == 1) return dot_product(p.data(), q.data(), p.size());
   constexpr int block = 1024;
   const int blocks = (n + block - 1) / block;
   dot_blocks_.resize(blocks);
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (int b = 0; b < blocks; ++b) {
-    double s = 0;
-    for (int k = b * block; k < std::min(n, (b + 1) * block); ++k) s += p[k] * q[k];
-    dot_blocks_[b] = s;
+    const int first = b * block, last = std::min(n, (b + 1) * block);
+    dot_blocks_[b] = dot_product(p.data() + first, q.data() + first, static_cast<std::size_t>(last - first));
   }
   double s = 0;
   for (double v : dot_blocks_) s += v;
@@ -575,10 +572,9 @@ PressureSolveReport Multigrid::solve_cg(const std::vector<double>& b, std::vecto
   }
   // The residual check of every step: recomputed, not the recursive one.
   apply_operator(x, cg_q_);
-  double true_r = 0;
-  for (std::size_t k = 0; k < n; ++k) true_r += (b[k] - cg_q_[k]) * (b[k] - cg_q_[k]);
+  for (std::size_t k = 0; k < n; ++k) cg_q_[k] = b[k] - cg_q_[k];
   rep.iterations = it;
-  rep.residual = std::sqrt(true_r) / reference;
+  rep.residual = std::sqrt(dot(cg_q_, cg_q_)) / reference;
   rep.converged = rep.residual <= 10 * tolerance;
   return rep;
 }
