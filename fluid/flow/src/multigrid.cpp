@@ -296,9 +296,9 @@ void Multigrid::factor_lines(Level& L) {
 }
 
 // Line Gauss-Seidel on eta line i: the xi neighbours (lines i -+ 1) are the
-// latest iterate, the line itself is solved exactly, in place. Lines of one
-// colour (zebra) are independent, so two are swept together: the two
-// elimination chains overlap instead of waiting on each other.
+// latest iterate, the line itself is solved exactly, in place. Any line,
+// including the end lines with one neighbour; interior lines of one colour go
+// in groups (line_j_group).
 void Multigrid::line_j(Level& L, int i) {
   const int nj = L.nj, ni = L.ni, o = i * nj;
   double* x = L.x.data() + o;
@@ -348,6 +348,7 @@ void Multigrid::line_j_group(Level& L, const LineGroup& lines) {
     }
 }
 
+// The same on xi line j (stride nj in the cell numbering).
 void Multigrid::line_i(Level& L, int j) {
   const int nj = L.nj, ni = L.ni;
   double* x = L.x.data();

@@ -74,27 +74,28 @@ double log_geometric_ratio(double first, double length, int cells, double log_gu
   if (std::abs(target - cells) < 1e-12 * cells) return 0.0;
   // f(r) = (r^n - 1)/(r - 1) is increasing in r; bisection in log r.
   double lo = target > cells ? 0.0 : -5.0, hi = target > cells ? 5.0 : 0.0;
-  auto sum = [&](double lr) {
-    if (std::abs(lr) < 1e-12) return static_cast<double>(cells);
-    return std::expm1(cells * lr) / std::expm1(lr);
+  // sum(lr) = expm1(n lr) / expm1(lr) and d log(sum) / d lr, by the quotient
+  // rule (n (en + 1) em - en (em + 1)) / em^2 / sum, from one pair of expm1
+  // values em = expm1(lr), en = expm1(n lr); the slope is 0 (bisect) near lr = 0.
+  struct SumAndSlope {
+    double sum, log_slope;
   };
-  while (sum(hi) < target) hi *= 2.0;
+  auto evaluate = [&](double lr) -> SumAndSlope {
+    if (std::abs(lr) < 1e-12) return {static_cast<double>(cells), 0.0};
+    const double em = std::expm1(lr), en = std::expm1(cells * lr), sum = en / em;
+    if (std::abs(lr) < 1e-6) return {sum, 0.0};
+    return {sum, (cells * (en + 1.0) * em - en * (em + 1.0)) / (em * em) / sum};
+  };
+  while (evaluate(hi).sum < target) hi *= 2.0;
   // Safeguarded Newton on log(sum) - log(target) (nearly linear in log r) on
   // the bracket [lo, hi] (bisection when a step leaves it): a few expm1 calls instead of the
   // ~60 of plain bisection (this runs for every column at every solve).
-  // d sum / d lr by the quotient rule: (n (en + 1) em - en (em + 1)) / em^2,
-  // em = expm1(lr), en = expm1(n lr).
   // Start: sum ~ n exp((n - 1) lr / 2) for small lr.
   double lr = log_guess > lo && log_guess < hi ? log_guess : 2.0 * std::log(target / cells) / (cells - 1);
   if (!(lr > lo && lr < hi)) lr = 0.5 * (lo + hi);
   for (int k = 0; k < 200; ++k) {
-    // sum(lr) and its slope from one pair of expm1 values.
-    double sl = static_cast<double>(cells), d = 0.0;
-    if (std::abs(lr) >= 1e-12) {
-      const double em = std::expm1(lr), en = std::expm1(cells * lr);
-      sl = en / em;
-      if (std::abs(lr) >= 1e-6) d = (cells * (en + 1.0) * em - en * (em + 1.0)) / (em * em) / sl;
-    }
+    const SumAndSlope e = evaluate(lr);
+    const double sl = e.sum, d = e.log_slope;
     const double f = std::log(sl / target);
     (f < 0 ? lo : hi) = lr;
     double next = d > 0 ? lr - f / d : 0.5 * (lo + hi);

@@ -39,7 +39,6 @@ constexpr double kCoarseTrust = 0.25;
 // across): the C-9's fluid solver takes 3.5 % less time than with two, and the
 // most sweeps of an update in the scripted inflation are the same (38; twelve
 // first cells: 48).
-
 constexpr double kRebuildWallShift = 6.0;
 constexpr int kRebuildSweeps = 100;
 // The coarse model leaves out the controls' influence where their decay

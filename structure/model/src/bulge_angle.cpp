@@ -12,9 +12,7 @@ constexpr int kMaxIterations = 60;
 constexpr double kStepTolerance = 1e-8;  // the last Newton step, relative to psi
 constexpr double kRotationStep = 1e-3;   // [rad] sin, cos updated by angle addition up to this step
 constexpr double kRotationAngle = 0.25;  // [rad] ... and from this angle on
-}  // namespace
 
-namespace {
 // psi - sin(psi), given sin(psi) (used above 0.5 only).
 double psi_minus_sin(double psi, double sin_psi) {
   if (std::abs(psi) < 0.5) {
@@ -54,6 +52,17 @@ void sin_cos(double psi, double& sin_psi, double& cos_psi) {
   if (psi <= kRotationAngle) small_angle_sin_cos(psi, sin_psi, cos_psi);
   else
     sin_psi = std::sin(psi), cos_psi = std::cos(psi);
+}
+
+// sin and cos of psi + delta from those of psi, for |delta| <= kRotationStep:
+// angle addition with the series of sin(delta) and cos(delta) (the first
+// term left out, delta^6 / 720, is below 2e-19).
+void rotate_sin_cos(double delta, double& sin_psi, double& cos_psi) {
+  const double d2 = delta * delta;
+  const double cos_d = 1.0 - d2 * (0.5 - d2 / 24.0), sin_d = delta * (1.0 - d2 * (1.0 / 6.0 - d2 / 120.0));
+  const double s = sin_psi * cos_d + cos_psi * sin_d;
+  cos_psi = cos_psi * cos_d - sin_psi * sin_d;
+  sin_psi = s;
 }
 }  // namespace
 
@@ -101,12 +110,9 @@ BulgeSolution solve_bulge_angle(double w, double c, double dp, double hoop_stiff
   }
   if (adp == 0.0) psi = std::max(psi, std::sqrt(6.0 * (rho - 1.0) / rho));  // keep off the trivial root 0
   // sin and cos of each iterate: at the start, after a long step and at
-  // small angles by sin_cos; after a short step delta to psi >=
-  // kRotationAngle, by the angle-addition formulas with the series of
-  // sin(delta) and cos(delta), exact to rounding for |delta| <= kRotationStep
-  // (the first term left out, delta^6 / 720, is below 2e-19). Their error is
-  // absolute, a few 1e-17: relative to sin(psi) within 1e-15 from
-  // kRotationAngle on (the tension divides by it).
+  // small angles by sin_cos; after a short step to psi >= kRotationAngle by
+  // rotate_sin_cos, whose error is absolute, a few 1e-17: relative to
+  // sin(psi) within 1e-15 from kRotationAngle on (the tension divides by it).
   double sin_psi, cos_psi;
   sin_cos(psi, sin_psi, cos_psi);
   int it = 0;
@@ -123,15 +129,9 @@ BulgeSolution solve_bulge_angle(double w, double c, double dp, double hoop_stiff
       if (next <= 0.0) next = 0.5 * psi;  // cannot happen from the right; kept as a guard
     }
     const double delta = next - psi;
-    if (std::abs(delta) <= kRotationStep && next >= kRotationAngle) {
-      const double d2 = delta * delta;
-      const double cos_d = 1.0 - d2 * (0.5 - d2 / 24.0), sin_d = delta * (1.0 - d2 * (1.0 / 6.0 - d2 / 120.0));
-      const double s = sin_psi * cos_d + cos_psi * sin_d;
-      cos_psi = cos_psi * cos_d - sin_psi * sin_d;
-      sin_psi = s;
-    } else {
+    if (std::abs(delta) <= kRotationStep && next >= kRotationAngle) rotate_sin_cos(delta, sin_psi, cos_psi);
+    else
       sin_cos(next, sin_psi, cos_psi);
-    }
     psi = next;
     // Quadratic convergence: the error left after a step delta is about
     // (g'' / 2 g') delta^2, below 1e-16 psi once |delta| <= 1e-8 psi.
