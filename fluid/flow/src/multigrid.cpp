@@ -32,23 +32,20 @@ void Multigrid::Level::gather_links(const std::vector<double>& x) {
   }
 }
 
-// Lines colour, colour + 2, ... of `count`: interior ones in groups of four
-// (a pair or a single line where fewer are left), the end lines (one
-// neighbour only) alone; -1 fills a group's unused places. The lines of one
-// colour are independent, so the items are shared out among the threads.
+// Lines colour, colour + 2, ... of `count`: interior ones in groups of
+// eight, four or two (as many as are left, largest first), the end lines (one
+// neighbour only) and a last odd line alone. The lines of one colour are
+// independent, so the groups are shared out among the threads.
 static std::vector<Multigrid::LineGroup> colour_items(int count, int colour) {
   std::vector<Multigrid::LineGroup> items;
   int k = colour;
   while (k < count) {
-    const bool interior = k > 0;
     int size = 0;
-    while (size < 4 && interior && k + 2 * size < count - 1) ++size;
-    if (size == 3) size = 2;  // a pair, then the third line with what follows
-    if (size < 2) size = 1;
-    Multigrid::LineGroup g{-1, -1, -1, -1};
-    for (int m = 0; m < size; ++m) g[m] = k + 2 * m;
-    items.push_back(g);
-    k += 2 * size;
+    while (size < Multigrid::kGroupLines && k > 0 && k + 2 * size < count - 1) ++size;
+    int group = 1;
+    while (2 * group <= size) group *= 2;
+    items.push_back({k, group});
+    k += 2 * group;
   }
   return items;
 }
@@ -203,7 +200,7 @@ void Multigrid::build_hierarchy() {
     L.x.assign(n, 0), L.b.assign(n, 0), L.r.assign(n, 0);
     factor_lines(L);
     for (int colour = 0; colour < 2; ++colour)
-      L.eta_items[colour] = colour_items(L.ni, colour), L.xi_items[colour] = colour_items(L.nj, colour);
+      L.eta_items[colour] = colour_items(L.ni, colour);
     if (k + 1 < levels_.size()) {  // the nearer neighbour of each fine line's parent (mirrored at the ends)
       const Level& C = levels_[k + 1];
       L.near_i.resize(L.ni), L.near_j.resize(L.nj);
@@ -290,9 +287,21 @@ void Multigrid::factor_lines(Level& L) {
   // eta lines: cells (i, 0..nj-1), coupled through eta faces
   factor(ni, nj, [&](int i, int j) { return i * nj + j; }, [&](int i, int j) { return L.aeta[i * (nj + 1) + j]; },
          L.j_inv, L.j_low, L.j_ratio);
-  // xi lines: cells (0..ni-1, j), coupled through xi faces
-  factor(nj, ni, [&](int j, int i) { return i * nj + j; }, [&](int j, int i) { return L.axi[i * nj + j]; },
-         L.i_inv, L.i_low, L.i_ratio);
+  // xi lines: all of them row by row (each row one vector loop), their
+  // factors in the cells' order i * nj + j; each line's arithmetic is
+  // factor_ratio's (the same bits).
+  for (int i = 0; i < ni; ++i) {
+    const double* west = L.axi.data() + i * nj;
+    const double* east = west + nj;
+    const int o = i * nj;
+    for (int j = 0; j < nj; ++j) {
+      const double lower = i > 0 ? west[j] : 0.0, upper = i < ni - 1 ? east[j] : 0.0;
+      const double pivot = ratio_pivot(lower, L.diag[o + j], i > 0 ? L.i_ratio[o - nj + j] : 0.0);
+      L.i_inv[o + j] = 1.0 / pivot;
+      L.i_low[o + j] = lower * L.i_inv[o + j];
+      L.i_ratio[o + j] = upper / pivot;
+    }
+  }
 }
 
 // Line Gauss-Seidel on eta line i: the xi neighbours (lines i -+ 1) are the
@@ -320,26 +329,36 @@ void Multigrid::line_j(Level& L, int i) {
   for (int j = nj - 2; j >= 0; --j) x[j] = ratio_back(x[j], ratio[j], x[j + 1]);
 }
 
-// K interior eta lines of the same colour (0 < i < ni - 1) swept together:
-// each line's arithmetic is line_j's (the same bits), and their K elimination
-// chains overlap instead of waiting on each other. An eta line's cells, its
-// xi faces and its factors share the index i * nj + j.
+// K interior eta lines of the same colour (0 < i < ni - 1) swept together.
+// Each line's right-hand sides go first into its own x, one vector loop per
+// line (its xi neighbours are the other colour); then the K elimination
+// chains run side by side, overlapping instead of waiting on each other.
+// Each line's arithmetic is line_j's (the same bits). An eta line's cells,
+// its xi faces and its factors share the index i * nj + j.
 template <int K>
-void Multigrid::line_j_group(Level& L, const LineGroup& lines) {
+void Multigrid::line_j_group(Level& L, int first) {
   const int nj = L.nj;
   double* x = L.x.data();
-  const double *b = L.b.data(), *a = L.axi.data();
   const double *inv = L.j_inv.data(), *low = L.j_low.data(), *ratio = L.j_ratio.data();
-  const double* links = L.has_links() ? L.link_rhs.data() : nullptr;
   int o[K];
-  for (int k = 0; k < K; ++k) o[k] = lines[k] * nj;
+  for (int k = 0; k < K; ++k) o[k] = (first + 2 * k) * nj;
+  for (int k = 0; k < K; ++k) {
+    double* xc = x + o[k];
+    const double *b = L.b.data() + o[k], *west = L.axi.data() + o[k], *east = west + nj;
+    if (L.has_links()) {
+      const double* links = L.link_rhs.data() + o[k];
+#pragma omp simd
+      for (int j = 0; j < nj; ++j) xc[j] = b[j] + west[j] * xc[j - nj] + east[j] * xc[j + nj] + links[j];
+    } else {
+#pragma omp simd
+      for (int j = 0; j < nj; ++j) xc[j] = b[j] + west[j] * xc[j - nj] + east[j] * xc[j + nj];
+    }
+  }
   double y[K] = {};
   for (int j = 0; j < nj; ++j)
     for (int k = 0; k < K; ++k) {
       const int c = o[k] + j;
-      double s = b[c] + a[c] * x[c - nj] + a[c + nj] * x[c + nj];
-      if (links) s += links[c];
-      x[c] = y[k] = factored_forward(s, inv[c], low[c], y[k]);
+      x[c] = y[k] = factored_forward(x[c], inv[c], low[c], y[k]);
     }
   for (int j = nj - 2; j >= 0; --j)
     for (int k = 0; k < K; ++k) {
@@ -348,12 +367,13 @@ void Multigrid::line_j_group(Level& L, const LineGroup& lines) {
     }
 }
 
-// The same on xi line j (stride nj in the cell numbering).
+// The same on xi line j (stride nj in the cell numbering; its factors are
+// in the cells' order too).
 void Multigrid::line_i(Level& L, int j) {
   const int nj = L.nj, ni = L.ni;
   double* x = L.x.data();
   const double* b = L.b.data();
-  const double *inv = &L.i_inv[j * ni], *low = &L.i_low[j * ni], *ratio = &L.i_ratio[j * ni];
+  const double *inv = L.i_inv.data(), *low = L.i_low.data(), *ratio = L.i_ratio.data();
   const bool south = j > 0, north = j < nj - 1;
   const double* links = L.has_links() ? L.link_rhs.data() : nullptr;
   double y = 0;
@@ -363,66 +383,97 @@ void Multigrid::line_i(Level& L, int j) {
     if (south) s += L.aeta[i * (nj + 1) + j] * x[c - 1];
     if (north) s += L.aeta[i * (nj + 1) + j + 1] * x[c + 1];
     if (links) s += links[c];
-    x[c] = y = factored_forward(s, inv[i], low[i], y);
+    x[c] = y = factored_forward(s, inv[c], low[c], y);
   }
-  for (int i = ni - 2; i >= 0; --i) x[i * nj + j] = ratio_back(x[i * nj + j], ratio[i], x[(i + 1) * nj + j]);
+  for (int i = ni - 2; i >= 0; --i) x[i * nj + j] = ratio_back(x[i * nj + j], ratio[i * nj + j], x[(i + 1) * nj + j]);
 }
 
-// K interior xi lines of the same colour (0 < j < nj - 1) swept together, as
-// line_j_group: each line's arithmetic is line_i's. Cell (i, j) is i * nj + j,
-// its eta faces i * (nj + 1) + j and + 1, the xi line's factors j * ni + i.
-template <int K>
-void Multigrid::line_i_group(Level& L, const LineGroup& lines) {
-  const int nj = L.nj, ni = L.ni;
+// The interior xi lines first, first + 2, ..., last of one colour (0 < j <
+// nj - 1) swept together row by row. A row's cells of these lines are
+// independent (their eta neighbours are the other colour), so each row is
+// one vector loop, and the eliminations run down the rows side by side.
+// Each cell's arithmetic is line_i's (the same bits). Cell (i, j) is
+// i * nj + j, its eta faces i * (nj + 1) + j and + 1.
+template <bool Links>
+static void xi_rows(Multigrid::Level& L, int first, int last) {
+  const int ni = L.ni, nj = L.nj, count = (last - first) / 2 + 1;
   double* x = L.x.data();
-  const double *b = L.b.data(), *a = L.aeta.data();
-  const double *inv = L.i_inv.data(), *low = L.i_low.data(), *ratio = L.i_ratio.data();
-  const double* links = L.has_links() ? L.link_rhs.data() : nullptr;
-  double y[K] = {};
-  for (int i = 0; i < ni; ++i)
-    for (int k = 0; k < K; ++k) {
-      const int j = lines[k], c = i * nj + j, f = j * ni + i, e = i * (nj + 1) + j;
-      double s = b[c] + a[e] * x[c - 1] + a[e + 1] * x[c + 1];
-      if (links) s += links[c];
-      x[c] = y[k] = factored_forward(s, inv[f], low[f], y[k]);
+  for (int i = 0; i < ni; ++i) {
+    const int o = i * nj + first;
+    double* xc = x + o;
+    const double *b = L.b.data() + o, *a = L.aeta.data() + i * (nj + 1) + first;
+    const double *inv = L.i_inv.data() + o, *low = L.i_low.data() + o;
+    const double* links = Links ? L.link_rhs.data() + o : nullptr;
+    if (i == 0) {
+#pragma omp simd
+      for (int m = 0; m < count; ++m) {
+        const int j = 2 * m;
+        double s = b[j] + a[j] * xc[j - 1] + a[j + 1] * xc[j + 1];
+        if constexpr (Links) s += links[j];
+        xc[j] = factored_forward(s, inv[j], low[j], 0.0);
+      }
+    } else {
+      const double* y = xc - nj;
+#pragma omp simd
+      for (int m = 0; m < count; ++m) {
+        const int j = 2 * m;
+        double s = b[j] + a[j] * xc[j - 1] + a[j + 1] * xc[j + 1];
+        if constexpr (Links) s += links[j];
+        xc[j] = factored_forward(s, inv[j], low[j], y[j]);
+      }
     }
-  for (int i = ni - 2; i >= 0; --i)
-    for (int k = 0; k < K; ++k) {
-      const int j = lines[k], c = i * nj + j, f = j * ni + i;
-      x[c] = ratio_back(x[c], ratio[f], x[c + nj]);
+  }
+  for (int i = ni - 2; i >= 0; --i) {
+    const int o = i * nj + first;
+    double* xc = x + o;
+    const double* ratio = L.i_ratio.data() + o;
+#pragma omp simd
+    for (int m = 0; m < count; ++m) {
+      const int j = 2 * m;
+      xc[j] = ratio_back(xc[j], ratio[j], xc[j + nj]);
     }
-}
-
-// The lines of one colour, its items (groups of four or two and single
-// lines), shared out among the threads. With links, their terms are gathered
-// first from the iterate before the colour, so that the lines of the colour
-// stay independent.
-template <class Single, class Pair, class Four>
-static void colour_lines(Multigrid::Level& L, const std::vector<Multigrid::LineGroup>& items, Single single,
-                         Pair pair, Four four) {
-  if (L.has_links()) L.gather_links(L.x);
-  const int n_items = static_cast<int>(items.size());
-#pragma omp for schedule(static)
-  for (int n = 0; n < n_items; ++n) {
-    const Multigrid::LineGroup& g = items[n];
-    if (g[1] < 0) single(g[0]);
-    else if (g[2] < 0)
-      pair(g);
-    else
-      four(g);
   }
 }
 
-void Multigrid::eta_lines(Level& L, int colour) {
-  colour_lines(
-      L, L.eta_items[colour], [&](int i) { line_j(L, i); }, [&](const LineGroup& g) { line_j_group<2>(L, g); },
-      [&](const LineGroup& g) { line_j_group<4>(L, g); });
+// xi lines first, first + 2, ..., last of one colour: the end lines (one eta
+// neighbour) alone, the interior ones together.
+void Multigrid::xi_block(Level& L, int first, int last) {
+  if (first == 0) line_i(L, 0), first += 2;
+  if (last == L.nj - 1) line_i(L, last), last -= 2;
+  if (first > last) return;
+  if (L.has_links()) xi_rows<true>(L, first, last);
+  else
+    xi_rows<false>(L, first, last);
 }
 
+// The eta lines of one colour, its groups shared out among the threads.
+// With links, their terms are gathered first from the iterate before the
+// colour, so that the lines of the colour stay independent.
+void Multigrid::eta_lines(Level& L, int colour) {
+  if (L.has_links()) L.gather_links(L.x);
+  const std::vector<LineGroup>& groups = L.eta_items[colour];
+  const int n_groups = static_cast<int>(groups.size());
+#pragma omp for schedule(static)
+  for (int n = 0; n < n_groups; ++n) {
+    const LineGroup& g = groups[n];
+    switch (g.lines) {
+      case 8: line_j_group<8>(L, g.first); break;
+      case 4: line_j_group<4>(L, g.first); break;
+      case 2: line_j_group<2>(L, g.first); break;
+      default: line_j(L, g.first);
+    }
+  }
+}
+
+// The lines of one colour in as many contiguous blocks as there are threads.
 void Multigrid::xi_lines(Level& L, int colour) {
-  colour_lines(
-      L, L.xi_items[colour], [&](int j) { line_i(L, j); }, [&](const LineGroup& g) { line_i_group<2>(L, g); },
-      [&](const LineGroup& g) { line_i_group<4>(L, g); });
+  if (L.has_links()) L.gather_links(L.x);
+  const int count = (L.nj - colour + 1) / 2, parts = omp_get_num_threads();
+#pragma omp for schedule(static)
+  for (int p = 0; p < parts; ++p) {
+    const int begin = count * p / parts, end = count * (p + 1) / parts;
+    if (begin < end) xi_block(L, colour + 2 * begin, colour + 2 * (end - 1));
+  }
 }
 
 // Zebra line Gauss-Seidel: eta lines (even, odd colour), then xi lines; the

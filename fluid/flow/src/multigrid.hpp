@@ -47,24 +47,28 @@ class Multigrid {
   void apply(const std::vector<double>& x, std::vector<double>& y) const { apply_operator(x, y); }
   int levels() const { return static_cast<int>(levels_.size()); }
 
-  // Lines of one colour that the smoother sweeps together; -1 where unused.
-  using LineGroup = std::array<int, 4>;
+  // Lines first, first + 2, ... of one colour that the smoother sweeps
+  // together, at most kGroupLines.
+  struct LineGroup {
+    int first, lines;
+  };
+  static constexpr int kGroupLines = 8;
 
   // The hierarchy's levels (public for the smoother's helpers in multigrid.cpp).
   struct Level {
     int ni = 0, nj = 0;
     std::vector<double> axi, aeta, diag;  // xi faces (ni+1)*nj, eta faces ni*(nj+1), cells
     std::vector<double> x, b, r;
-    // Thomas factors of the eta lines (index i * nj + j) and the xi lines (j * ni + i),
+    // Thomas factors of the eta lines and the xi lines, both by cell (i * nj + j),
     // factor_ratio's (cosim/common/tridiagonal.hpp): 1 / beta_k, lower_k / beta_k
     // and the back-substitution ratios upper_k / beta_k.
     std::vector<double> j_inv, j_low, j_ratio, i_inv, i_low, i_ratio;
     // Transfer to the next coarser level: the parent of fine line i is i / 2, and
     // near_i[i] the parent line nearer to it on the other side (j likewise).
     std::vector<int> near_i, near_j;
-    // The lines of each colour as the smoother takes them: groups of four or two
-    // and single lines ({i, -1, -1, -1}).
-    std::vector<LineGroup> eta_items[2], xi_items[2];
+    // The eta lines of each colour as the smoother takes them: groups of four or
+    // two and single lines ({i, -1, -1, -1}).
+    std::vector<LineGroup> eta_items[2];
     // Links by cell (compressed rows: partners of cell c are link_cell[link_start[c] .. link_start[c+1]]).
     std::vector<int> link_start, link_cell;
     std::vector<double> link_k, link_rhs;
@@ -83,12 +87,11 @@ class Multigrid {
   void smooth(int level, bool forward);
   static void factor_lines(Level& L);
   void line_j(Level& L, int i);
-  void line_i(Level& L, int j);
+  static void line_i(Level& L, int j);
+  static void xi_block(Level& L, int first, int last);
   static void add_links(const Level& L, const std::vector<double>& x, std::vector<double>& y);
   template <int K>
-  void line_j_group(Level& L, const LineGroup& lines);
-  template <int K>
-  void line_i_group(Level& L, const LineGroup& lines);
+  void line_j_group(Level& L, int first);
   void eta_lines(Level& L, int colour);
   void xi_lines(Level& L, int colour);
   void vcycle(int level);
