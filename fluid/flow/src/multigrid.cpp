@@ -490,6 +490,79 @@ void Multigrid::smooth(int level, bool forward) {
   }
 }
 
+// Bilinear weights of fine cell (i, j): 9/16 on its parent (I, J), 3/16 on
+// the parents (I2, J) and (I, J2) nearer to it, 1/16 on (I2, J2).
+constexpr double w_parent = 9.0 / 16, w_side = 3.0 / 16, w_corner = 1.0 / 16;
+
+// The terms of fine line r on coarse line b, whose parent line and/or nearer
+// parent line b is. Each coarse cell sums its terms in the order of the fine
+// cells j, and of a fine cell's terms as the scatter over the fine cells
+// would (the parent's first): interior coarse cells J (0 < J < nj - 1) take
+// cells 2J - 1 .. 2J + 2 in one vector loop, the end cells (mirrored
+// neighbours) from the scatter itself.
+template <bool Parent, bool Near>
+static void restrict_interior(const double* r, int coarse_nj, double* b) {
+#pragma omp simd
+  for (int J = 1; J < coarse_nj - 1; ++J) {
+    const double* f = r + 2 * J;
+    double s = b[J];
+    if constexpr (Parent) s += w_side * f[-1];
+    if constexpr (Near) s += w_corner * f[-1];
+    if constexpr (Parent) s += w_parent * f[0];
+    if constexpr (Near) s += w_side * f[0];
+    if constexpr (Parent) s += w_parent * f[1];
+    if constexpr (Near) s += w_side * f[1];
+    if constexpr (Parent) s += w_side * f[2];
+    if constexpr (Near) s += w_corner * f[2];
+    b[J] = s;
+  }
+}
+
+void Multigrid::restrict_line(const Level& F, const double* r, bool parent, bool near, int coarse_nj, double* b) {
+  // The scatter's terms of fine cells j in [first, last) that fall on coarse cell `target`.
+  auto scatter = [&](int first, int last, int target) {
+    for (int j = first; j < last; ++j) {
+      const int J = j / 2, J2 = F.near_j[j];
+      if (J == target && parent) b[J] += w_parent * r[j];
+      if (J == target && near) b[J] += w_side * r[j];
+      if (J2 == target && parent) b[J2] += w_side * r[j];
+      if (J2 == target && near) b[J2] += w_corner * r[j];
+    }
+  };
+  const int last = coarse_nj - 1;
+  scatter(0, std::min(F.nj, 3), 0);
+  if (parent && near) restrict_interior<true, true>(r, coarse_nj, b);
+  else if (parent)
+    restrict_interior<true, false>(r, coarse_nj, b);
+  else
+    restrict_interior<false, true>(r, coarse_nj, b);
+  scatter(std::max(0, 2 * last - 1), F.nj, last);
+}
+
+// The bilinear correction of fine line x from its parent coarse line and its
+// nearer one: interior pairs of fine cells (2J, 2J + 1) in one vector loop,
+// the end cells with their mirrored neighbours alone; each cell's sum is the
+// same wherever it is taken.
+void Multigrid::prolong_line(const Level& F, const double* x_parent, const double* x_near, int coarse_nj, double* x) {
+  auto cell = [&](int j) {
+    const int J = j / 2, J2 = F.near_j[j];
+    double e = 0;
+    e += w_parent * x_parent[J], e += w_side * x_near[J], e += w_side * x_parent[J2], e += w_corner * x_near[J2];
+    x[j] += e;
+  };
+  cell(0), cell(1);
+#pragma omp simd
+  for (int J = 1; J < coarse_nj - 1; ++J) {
+    double even = 0, odd = 0;
+    even += w_parent * x_parent[J], even += w_side * x_near[J];
+    even += w_side * x_parent[J - 1], even += w_corner * x_near[J - 1];
+    odd += w_parent * x_parent[J], odd += w_side * x_near[J];
+    odd += w_side * x_parent[J + 1], odd += w_corner * x_near[J + 1];
+    x[2 * J] += even, x[2 * J + 1] += odd;
+  }
+  for (int j = 2 * (coarse_nj - 1); j < F.nj; ++j) cell(j);
+}
+
 // Levels of fewer cells run on one thread (the others wait for it at the end
 // of the `single`): their lines are too short to pay for the barriers after
 // every colour. Its own one-thread region makes the loops below run serially.
@@ -519,27 +592,16 @@ void Multigrid::vcycle(int level) {
 #pragma omp for schedule(static)
   for (int c = 0; c < n; ++c) F.r[c] = F.b[c] - F.r[c];
   Level& C = levels_[level + 1];
-  // Bilinear weights of fine cell (i, j): 9/16 on its parent (I, J), 3/16 on
-  // the parents (I2, J) and (I, J2) nearer to it, 1/16 on (I2, J2). Gathered
-  // by coarse line I from the fine lines whose parent or nearer parent it is,
-  // in the order of the fine lines, so each coarse value sums the same terms
-  // in the same order as the scatter over the fine lines would.
-  constexpr double w_parent = 9.0 / 16, w_side = 3.0 / 16, w_corner = 1.0 / 16;
+  // Restriction, the transpose of the prolongation (restrict_line): coarse
+  // line I gathers from the fine lines whose parent or nearer parent it is,
+  // in the order of the fine lines.
 #pragma omp for schedule(static)
   for (int I = 0; I < C.ni; ++I) {
     double* b = C.b.data() + I * C.nj;
     std::fill(b, b + C.nj, 0.0);
     for (int i = std::max(0, 2 * I - 2); i <= std::min(F.ni - 1, 2 * I + 3); ++i) {
       const bool parent = i / 2 == I, near = F.near_i[i] == I;
-      if (!parent && !near) continue;
-      const double* r = F.r.data() + i * F.nj;
-      for (int j = 0; j < F.nj; ++j) {
-        const int J = j / 2, J2 = F.near_j[j];
-        if (parent) b[J] += w_parent * r[j];
-        if (near) b[J] += w_side * r[j];
-        if (parent) b[J2] += w_side * r[j];
-        if (near) b[J2] += w_corner * r[j];
-      }
+      if (parent || near) restrict_line(F, F.r.data() + i * F.nj, parent, near, C.nj, b);
     }
   }
   const int nc = static_cast<int>(C.x.size());
@@ -547,17 +609,8 @@ void Multigrid::vcycle(int level) {
   for (int c = 0; c < nc; ++c) C.x[c] = 0.0;
   vcycle(level + 1);
 #pragma omp for schedule(static)
-  for (int i = 0; i < F.ni; ++i) {
-    const double* x_parent = C.x.data() + (i / 2) * C.nj;
-    const double* x_near = C.x.data() + F.near_i[i] * C.nj;
-    double* x = F.x.data() + i * F.nj;
-    for (int j = 0; j < F.nj; ++j) {
-      const int J = j / 2, J2 = F.near_j[j];
-      double e = 0;
-      e += w_parent * x_parent[J], e += w_side * x_near[J], e += w_side * x_parent[J2], e += w_corner * x_near[J2];
-      x[j] += e;
-    }
-  }
+  for (int i = 0; i < F.ni; ++i)
+    prolong_line(F, C.x.data() + (i / 2) * C.nj, C.x.data() + F.near_i[i] * C.nj, C.nj, F.x.data() + i * F.nj);
   smooth(level, false);
 }
 

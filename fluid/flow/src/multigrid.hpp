@@ -95,6 +95,8 @@ class Multigrid {
   void eta_lines(Level& L, int colour);
   void xi_lines(Level& L, int colour);
   void vcycle(int level);
+  static void restrict_line(const Level& F, const double* r, bool parent, bool near, int coarse_nj, double* b);
+  static void prolong_line(const Level& F, const double* x_parent, const double* x_near, int coarse_nj, double* x);
 
   std::vector<Level> levels_;
   void apply_operator(const std::vector<double>& x, std::vector<double>& y) const;
