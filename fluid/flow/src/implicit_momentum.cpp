@@ -33,64 +33,89 @@ void ImplicitMomentum::assemble(const FvMesh& m, double nu, double dt, const std
   diag_u_ = diag_v_;
   if (m.geometry == Geometry::Axisymmetric)
     for (int c = 0; c < nc; ++c) diag_u_[c] += dt * nu * m.wedge[c] / m.xc[c];
+  factor_lines();
 }
 
-// Line i of cells j = 0 .. nj-1 solved exactly (Thomas) with the i-neighbours
-// held: the strong coupling across the thin wall cells is along j. The two
+// Line i's row j couples to j -+ 1 through its eta faces (i, j) and (i, j + 1);
+// the boundary faces' weights are zero, and factor_ratio never uses the first
+// row's lower or the last row's upper one. Two lines and both components are
+// factored together, their chains of divisions overlapping.
+void ImplicitMomentum::factor_lines() {
+  const FvMesh& m = *mesh_;
+  const int ni = m.ni, nj = m.nj, nc = m.cells();
+  const std::vector<double>* diag[2] = {&diag_u_, &diag_v_};
+  for (LineFactors& f : factors_) f.inv.resize(nc), f.low.resize(nc), f.ratio.resize(nc);
+  auto system = [&](int i, int k) -> RatioFactors {
+    const int base = m.cell(i, 0);
+    LineFactors& f = factors_[k];
+    return {to_plus_.data() + m.eta_face(i, 0), diag[k]->data() + base, to_minus_.data() + m.eta_face(i, 1),
+            f.inv.data() + base, f.low.data() + base, f.ratio.data() + base};
+  };
+  int i = 0;
+  for (; i + 1 < ni; i += 2) factor_ratio<4>(nj, {system(i, 0), system(i, 1), system(i + 1, 0), system(i + 1, 1)});
+  if (i < ni) factor_ratio<2>(nj, {system(i, 0), system(i, 1)});
+}
+
+// Line i of cells j = 0 .. nj-1 solved exactly with the i-neighbours held:
+// the strong coupling across the thin wall cells is along j. The two
 // components share the matrix's off-diagonals but not its diagonal (the hoop
-// term), and never each other's values: each is relaxed on its own. K
-// components' lines i go together on one thread: each one's arithmetic is what
-// it is alone (the same bits), and their recurrences, each a division per row,
-// overlap instead of waiting on each other. Component k's factors and solution
-// are scratch[2k nj ...] and scratch[(2k + 1) nj ...].
+// term), and never each other's values: each is relaxed on its own. The
+// lines' factors are fixed for the whole solve (factor_lines), so a sweep only
+// multiplies and adds: each component's right-hand sides in one vector loop,
+// then the K components' elimination chains side by side. Component k's
+// solution is scratch[k nj ...].
 template <int K>
-std::array<double, K> ImplicitMomentum::relax_lines(int i, const Components<const double, K>& diag,
+std::array<double, K> ImplicitMomentum::relax_lines(int i, const Components<const LineFactors, K>& factors,
                                                    const Components<const double, K>& r,
                                                    const Components<double, K>& d, double* scratch) const {
   const FvMesh& m = *mesh_;
   const int ni = m.ni, nj = m.nj, base = m.cell(i, 0);
-  // Forward elimination of  d_j x_j - lower_j x_(j-1) - upper_j x_(j+1) = rhs_j
-  // (the ratio form of cosim/common/tridiagonal.hpp).
-  for (int j = 0; j < nj; ++j) {
-    const int c = base + j;
-    const double from_before = i > 0 ? to_plus_[m.xi_face(i, j)] : 0.0;
-    const double from_after = i < ni - 1 ? to_minus_[m.xi_face(i + 1, j)] : 0.0;
-    const double lower = j > 0 ? to_plus_[m.eta_face(i, j)] : 0.0;
-    const double upper = j < nj - 1 ? to_minus_[m.eta_face(i, j + 1)] : 0.0;
-    for (int k = 0; k < K; ++k) {
-      double* g = scratch + 2 * k * nj;
-      double* x = g + nj;
-      double s = r[k][c];
-      if (i > 0) s += from_before * d[k][c - nj];
-      if (i < ni - 1) s += from_after * d[k][c + nj];
-      ratio_row(lower, diag[k][c], upper, s, j > 0 ? g[j - 1] : 0.0, j > 0 ? x[j - 1] : 0.0, g[j], x[j]);
+  const double* from_before = to_plus_.data() + m.xi_face(i, 0);
+  const double* from_after = to_minus_.data() + m.xi_face(i + 1, 0);
+  for (int k = 0; k < K; ++k) {
+    double* s = scratch + k * nj;
+    const double *rk = r[k] + base, *dk = d[k] + base;
+    if (i > 0 && i < ni - 1) {
+#pragma omp simd
+      for (int j = 0; j < nj; ++j) s[j] = rk[j] + from_before[j] * dk[j - nj] + from_after[j] * dk[j + nj];
+    } else if (i > 0) {
+#pragma omp simd
+      for (int j = 0; j < nj; ++j) s[j] = rk[j] + from_before[j] * dk[j - nj];
+    } else if (i < ni - 1) {
+#pragma omp simd
+      for (int j = 0; j < nj; ++j) s[j] = rk[j] + from_after[j] * dk[j + nj];
+    } else {
+      std::copy(rk, rk + nj, s);
     }
   }
+  double y[K] = {};
+  for (int j = 0; j < nj; ++j)
+    for (int k = 0; k < K; ++k) {
+      double& x = scratch[k * nj + j];
+      x = y[k] = factored_forward(x, factors[k]->inv[base + j], factors[k]->low[base + j], y[k]);
+    }
   std::array<double, K> change{};
-  for (int j = nj - 1; j >= 0; --j) {
-    const int c = base + j;
+  for (int j = nj - 1; j >= 0; --j)
     for (int k = 0; k < K; ++k) {
-      double* g = scratch + 2 * k * nj;
-      double* x = g + nj;
-      if (j < nj - 1) x[j] = ratio_back(x[j], g[j], x[j + 1]);
-      change[k] = std::max(change[k], std::abs(x[j] - d[k][c]));
-      d[k][c] = x[j];
+      double* x = scratch + k * nj;
+      if (j < nj - 1) x[j] = ratio_back(x[j], factors[k]->ratio[base + j], x[j + 1]);
+      change[k] = std::max(change[k], std::abs(x[j] - d[k][base + j]));
+      d[k][base + j] = x[j];
     }
-  }
   return change;
 }
 
 // One symmetric sweep (i forward, then backward) of K components: per
 // component the largest change and the largest |d| after it.
 template <int K>
-std::array<std::array<double, 2>, K> ImplicitMomentum::symmetric_sweep(const Components<const double, K>& diag,
+std::array<std::array<double, 2>, K> ImplicitMomentum::symmetric_sweep(const Components<const LineFactors, K>& factors,
                                                                       const Components<const double, K>& r,
                                                                       const Components<double, K>& d,
                                                                       double* scratch) const {
   const int ni = mesh_->ni, nc = mesh_->cells();
   std::array<std::array<double, 2>, K> sweep{};
   auto relax = [&](int i) {
-    const std::array<double, K> change = relax_lines<K>(i, diag, r, d, scratch);
+    const std::array<double, K> change = relax_lines<K>(i, factors, r, d, scratch);
     for (int k = 0; k < K; ++k) sweep[k][0] = std::max(sweep[k][0], change[k]);
   };
   for (int i = 0; i < ni; ++i) relax(i);
@@ -106,7 +131,7 @@ ImplicitSolveReport ImplicitMomentum::solve(const std::vector<double>& ru, const
   const int nc = mesh_->cells(), nj = mesh_->nj;
   du.assign(nc, 0.0), dv.assign(nc, 0.0);
   ImplicitSolveReport report;
-  scratch_.resize(4 * nj);
+  scratch_.resize(2 * nj);
   // Symmetric line sweeps (i forward, then backward): a first-order upwind
   // operator is solved exactly by one sweep along the flow, and the flow
   // around the canopy runs both ways in i. The components go on two threads
@@ -120,13 +145,13 @@ ImplicitSolveReport ImplicitMomentum::solve(const std::vector<double>& ru, const
     const bool takes_u = omp_get_thread_num() == 0, takes_v = omp_get_thread_num() == 1;
     for (;;) {
       if (both) {
-        const auto sweep = symmetric_sweep<2>({diag_u_.data(), diag_v_.data()}, {ru.data(), rv.data()},
+        const auto sweep = symmetric_sweep<2>({&factors_[0], &factors_[1]}, {ru.data(), rv.data()},
                                               {du.data(), dv.data()}, scratch_.data());
         sweep_u = sweep[0], sweep_v = sweep[1];
       } else if (takes_u) {
-        sweep_u = symmetric_sweep<1>({diag_u_.data()}, {ru.data()}, {du.data()}, scratch_.data())[0];
+        sweep_u = symmetric_sweep<1>({&factors_[0]}, {ru.data()}, {du.data()}, scratch_.data())[0];
       } else if (takes_v) {
-        sweep_v = symmetric_sweep<1>({diag_v_.data()}, {rv.data()}, {dv.data()}, scratch_.data() + 2 * nj)[0];
+        sweep_v = symmetric_sweep<1>({&factors_[1]}, {rv.data()}, {dv.data()}, scratch_.data() + nj)[0];
       }
 #pragma omp barrier
       const double change = std::max(sweep_u[0], sweep_v[0]), size = std::max(sweep_u[1], sweep_v[1]);

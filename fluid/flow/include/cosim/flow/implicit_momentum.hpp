@@ -43,12 +43,18 @@ class ImplicitMomentum {
   // K velocity components' fields (u, v), relaxed together on one thread.
   template <typename T, int K>
   using Components = std::array<T*, K>;
+  // One component's line factors by cell (factor_ratio's, cosim/common/tridiagonal.hpp):
+  // 1 / beta, lower / beta and the back-substitution ratios upper / beta.
+  struct LineFactors {
+    std::vector<double> inv, low, ratio;
+  };
+  void factor_lines();
   template <int K>
-  std::array<double, K> relax_lines(int i, const Components<const double, K>& diag,
+  std::array<double, K> relax_lines(int i, const Components<const LineFactors, K>& factors,
                                     const Components<const double, K>& r, const Components<double, K>& d,
                                     double* scratch) const;
   template <int K>
-  std::array<std::array<double, 2>, K> symmetric_sweep(const Components<const double, K>& diag,
+  std::array<std::array<double, 2>, K> symmetric_sweep(const Components<const LineFactors, K>& factors,
                                                        const Components<const double, K>& r,
                                                        const Components<double, K>& d, double* scratch) const;
 
@@ -57,7 +63,8 @@ class ImplicitMomentum {
   // Per face: the weight of the plus cell in the minus cell's row (to_minus) and
   // of the minus cell in the plus cell's row (to_plus), both >= 0.
   std::vector<double> to_minus_, to_plus_;
-  mutable std::vector<double> scratch_;  // Thomas factors and solution of one line, per component
+  LineFactors factors_[2];               // u, v
+  mutable std::vector<double> scratch_;  // the solution of one line, per component
 };
 
 }  // namespace cosim::flow
