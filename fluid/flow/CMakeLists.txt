@@ -26,6 +26,7 @@ if(COSIM_BUILD_TESTS)
   add_executable(flow_tests
     tests/test_grid_motion.cpp
     tests/test_pressure_solver.cpp
+    tests/test_multigrid.cpp
     tests/test_poiseuille.cpp
     tests/test_manufactured.cpp
     tests/test_implicit_momentum.cpp
