@@ -3,9 +3,11 @@
 #pragma once
 
 #include "cosim/flow/fv_mesh.hpp"
+#include "cosim/flow/pressure_solver.hpp"
 
 #include <cmath>
 #include <functional>
+#include <vector>
 
 namespace cosim::flow::testing {
 
@@ -20,6 +22,24 @@ inline StructuredGrid rectangle(int ni, int nj, double x0, double x1, double y0,
       g.X(i, j) = x, g.Y(i, j) = y;
     }
   return g;
+}
+
+// An axisymmetric (ni x nj) mesh off the axis, wavy in x and stretched towards
+// y = 0 (thin cells, like a wall's): the pressure solvers' test grid.
+inline FvMesh stretched_wall_mesh(int ni, int nj) {
+  StructuredGrid g = rectangle(ni, nj, 0.0, 1.0, 0.0, 1.0, [](double s, double t, double& x, double& y) {
+    x = 0.02 + s + 0.05 * std::sin(M_PI * s) * std::sin(2 * M_PI * t);
+    y = (std::exp(3 * t) - 1) / (std::exp(3.0) - 1);
+  });
+  return build_mesh(g, Geometry::Axisymmetric);
+}
+
+// Pressure links as a baffle along the wall row makes them: cell (k, 0) to
+// cell (ni - 1 - k, 0), coefficients 0.3, 0.6, 0.9 in turn.
+inline std::vector<PressureLink> wall_row_links(const FvMesh& m) {
+  std::vector<PressureLink> links;
+  for (int k = 0; k < m.ni / 2; ++k) links.push_back({m.cell(k, 0), m.cell(m.ni - 1 - k, 0), 0.3 * (1 + k % 3)});
+  return links;
 }
 
 // Advances a solver over `duration` in `steps` equal steps, each after set_boundary(t) has

@@ -14,19 +14,11 @@
 namespace cosim::flow {
 namespace {
 
-FvMesh stretched(int ni, int nj) {
-  StructuredGrid g = testing::rectangle(ni, nj, 0.0, 1.0, 0.0, 1.0, [](double s, double t, double& x, double& y) {
-    x = 0.02 + s + 0.05 * std::sin(M_PI * s) * std::sin(2 * M_PI * t);
-    y = (std::exp(3 * t) - 1) / (std::exp(3.0) - 1);
-  });
-  return build_mesh(g, Geometry::Axisymmetric);
-}
+FvMesh stretched(int ni, int nj) { return testing::stretched_wall_mesh(ni, nj); }
 
-// A baffle's links (the wall row, cell k to cell ni - 1 - k) and one between
-// cells of one colour.
+// A baffle's links and one between cells of one colour.
 std::vector<PressureLink> baffle_links(const FvMesh& m) {
-  std::vector<PressureLink> links;
-  for (int k = 0; k < m.ni / 2; ++k) links.push_back({m.cell(k, 0), m.cell(m.ni - 1 - k, 0), 0.3 * (1 + k % 3)});
+  std::vector<PressureLink> links = testing::wall_row_links(m);
   links.push_back({m.cell(3, 4), m.cell(5, 4), 0.7});
   return links;
 }

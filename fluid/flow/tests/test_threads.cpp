@@ -21,19 +21,12 @@ namespace {
 
 // Odd and even counts (61 x 46 -> 31 x 23 -> 16 x 12: single end lines,
 // pairs and the clamped parents at both ends), thin cells at y = 0.
-FvMesh stretched_mesh() {
-  StructuredGrid g = testing::rectangle(61, 46, 0.0, 1.0, 0.0, 1.0, [](double s, double t, double& x, double& y) {
-    x = 0.02 + s + 0.05 * std::sin(M_PI * s) * std::sin(2 * M_PI * t);
-    y = (std::exp(3 * t) - 1) / (std::exp(3.0) - 1);
-  });
-  return build_mesh(g, Geometry::Axisymmetric);
-}
+FvMesh stretched_mesh() { return testing::stretched_wall_mesh(61, 46); }
 
-// Links as a baffle makes them (the wall row, cell k to cell ni - 1 - k) and a
-// few between cells of one colour, so that both smoother paths are covered.
+// A baffle's links and a few between cells of one colour, so that both
+// smoother paths are covered.
 std::vector<PressureLink> links_of(const FvMesh& m) {
-  std::vector<PressureLink> links;
-  for (int k = 0; k < m.ni / 2; ++k) links.push_back({m.cell(k, 0), m.cell(m.ni - 1 - k, 0), 0.3 * (1 + k % 3)});
+  std::vector<PressureLink> links = testing::wall_row_links(m);
   links.push_back({m.cell(10, 5), m.cell(12, 5), 0.7});
   links.push_back({m.cell(20, 7), m.cell(20, 9), 0.4});
   return links;
