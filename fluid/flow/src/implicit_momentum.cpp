@@ -36,10 +36,11 @@ void ImplicitMomentum::assemble(const FvMesh& m, double nu, double dt, const std
   factor_lines();
 }
 
-// Line i's row j couples to j -+ 1 through its eta faces (i, j) and (i, j + 1);
-// the boundary faces' weights are zero, and factor_ratio never uses the first
-// row's lower or the last row's upper one. Two lines and both components are
-// factored together, their chains of divisions overlapping.
+// Line i's row j couples to j -+ 1 through its eta faces (i, j) and (i, j + 1).
+// The line's end faces (0 and nj) take no part: factor_ratio multiplies the
+// first row's lower weight by zero, and the back substitution never reads the
+// last row's ratio. Two lines and both components are factored together,
+// their chains of divisions overlapping.
 void ImplicitMomentum::factor_lines() {
   const FvMesh& m = *mesh_;
   const int ni = m.ni, nj = m.nj, nc = m.cells();
