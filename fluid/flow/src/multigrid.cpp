@@ -101,12 +101,15 @@ void Multigrid::set_links(Level& L, const std::vector<PressureLink>& links) {
   L.link_rhs.assign(n, 0.0);
 }
 
+// Only the linked cells (the others have no terms).
 void Multigrid::add_links(const Level& L, const std::vector<double>& x, std::vector<double>& y) {
   if (!L.has_links()) return;
-  const int n = L.ni * L.nj;
+  const int n = static_cast<int>(L.linked_cells.size());
 #pragma omp for schedule(static)
-  for (int c = 0; c < n; ++c)
+  for (int k = 0; k < n; ++k) {
+    const int c = L.linked_cells[k];
     for (int l = L.link_start[c]; l < L.link_start[c + 1]; ++l) y[c] -= L.link_k[l] * x[L.link_cell[l]];
+  }
 }
 
 // The CG operator: level 0 and, when the levels do not carry them, the links.
