@@ -262,34 +262,20 @@ void Multigrid::apply(int level, const std::vector<double>& x, std::vector<doubl
 // only multiplies and adds.
 void Multigrid::factor_lines(Level& L) {
   const int ni = L.ni, nj = L.nj, n = ni * nj;
-  // Every entry is written below (each line's rows 0..length-1).
+  // Every entry is written below (every row of every line).
   L.j_inv.resize(n), L.j_low.resize(n), L.j_ratio.resize(n);
   L.i_inv.resize(n), L.i_low.resize(n), L.i_ratio.resize(n);
-  const int longest = std::max(ni, nj);
-  std::vector<double> rows(6 * longest);  // two lines' d, lo, up
-  // `count` lines of `length` cells: line k's cell m is cell(k, m), coupled to
-  // cell m + 1 through the face coefficient face(k, m + 1); the line's factors
-  // are at k * length. Two lines are factored together.
-  auto factor = [&](int count, int length, auto cell, auto face, std::vector<double>& inv, std::vector<double>& low,
-                    std::vector<double>& ratio) {
-    auto gather = [&](int k, double* d) -> RatioFactors {
-      double *lo = d + longest, *up = lo + longest;
-      for (int m = 0; m < length; ++m) {
-        d[m] = L.diag[cell(k, m)];
-        lo[m] = m > 0 ? face(k, m) : 0.0;
-        up[m] = m < length - 1 ? face(k, m + 1) : 0.0;
-      }
-      const int o = k * length;
-      return {lo, d, up, &inv[o], &low[o], &ratio[o]};
-    };
-    int k = 0;
-    for (; k + 1 < count; k += 2)
-      factor_ratio<2>(length, {gather(k, rows.data()), gather(k + 1, rows.data() + 3 * longest)});
-    if (k < count) factor_ratio<1>(length, {gather(k, rows.data())});
+  // eta lines: line i's cells i * nj + 0..nj-1, coupled through its eta faces
+  // i * (nj + 1) + 1..nj-1; its end faces 0 and nj are boundary faces, whose
+  // coefficients are zero on every level. Two lines are factored together.
+  auto eta_line = [&](int i) -> RatioFactors {
+    const double* faces = L.aeta.data() + i * (nj + 1);
+    const int o = i * nj;
+    return {faces, L.diag.data() + o, faces + 1, &L.j_inv[o], &L.j_low[o], &L.j_ratio[o]};
   };
-  // eta lines: cells (i, 0..nj-1), coupled through eta faces
-  factor(ni, nj, [&](int i, int j) { return i * nj + j; }, [&](int i, int j) { return L.aeta[i * (nj + 1) + j]; },
-         L.j_inv, L.j_low, L.j_ratio);
+  int line = 0;
+  for (; line + 1 < ni; line += 2) factor_ratio<2>(nj, {eta_line(line), eta_line(line + 1)});
+  if (line < ni) factor_ratio<1>(nj, {eta_line(line)});
   // xi lines: all of them row by row (each row one vector loop), their
   // factors in the cells' order i * nj + j; each line's arithmetic is
   // factor_ratio's (the same bits).
@@ -407,24 +393,20 @@ static void xi_rows(Multigrid::Level& L, int first, int last) {
     const double *b = L.b.data() + o, *a = L.aeta.data() + i * (nj + 1) + first;
     const double *inv = L.i_inv.data() + o, *low = L.i_low.data() + o;
     const double* links = Links ? L.link_rhs.data() + o : nullptr;
-    if (i == 0) {
+    // The elimination's value of row i - 1 (none in the first row).
+    auto row = [&](auto y_before) {
 #pragma omp simd
       for (int m = 0; m < count; ++m) {
         const int j = 2 * m;
         double s = b[j] + a[j] * xc[j - 1] + a[j + 1] * xc[j + 1];
         if constexpr (Links) s += links[j];
-        xc[j] = factored_forward(s, inv[j], low[j], 0.0);
+        xc[j] = factored_forward(s, inv[j], low[j], y_before(j));
       }
-    } else {
-      const double* y = xc - nj;
-#pragma omp simd
-      for (int m = 0; m < count; ++m) {
-        const int j = 2 * m;
-        double s = b[j] + a[j] * xc[j - 1] + a[j + 1] * xc[j + 1];
-        if constexpr (Links) s += links[j];
-        xc[j] = factored_forward(s, inv[j], low[j], y[j]);
-      }
-    }
+    };
+    const double* y = xc - nj;
+    if (i == 0) row([](int) { return 0.0; });
+    else
+      row([y](int j) { return y[j]; });
   }
   for (int i = ni - 2; i >= 0; --i) {
     const int o = i * nj + first;
@@ -546,22 +528,21 @@ void Multigrid::restrict_line(const Level& F, const double* r, bool parent, bool
 // nearer one: interior pairs of fine cells (2J, 2J + 1) in one vector loop,
 // the end cells with their mirrored neighbours alone; each cell's sum is the
 // same wherever it is taken.
+// The correction of a fine cell whose parent is coarse cell J and whose nearer
+// parent is J2, on the parent coarse line and the nearer one.
+static inline double bilinear_correction(const double* x_parent, const double* x_near, int J, int J2) {
+  double e = 0;
+  e += w_parent * x_parent[J], e += w_side * x_near[J], e += w_side * x_parent[J2], e += w_corner * x_near[J2];
+  return e;
+}
+
 void Multigrid::prolong_line(const Level& F, const double* x_parent, const double* x_near, int coarse_nj, double* x) {
-  auto cell = [&](int j) {
-    const int J = j / 2, J2 = F.near_j[j];
-    double e = 0;
-    e += w_parent * x_parent[J], e += w_side * x_near[J], e += w_side * x_parent[J2], e += w_corner * x_near[J2];
-    x[j] += e;
-  };
+  auto cell = [&](int j) { x[j] += bilinear_correction(x_parent, x_near, j / 2, F.near_j[j]); };
   cell(0), cell(1);
 #pragma omp simd
   for (int J = 1; J < coarse_nj - 1; ++J) {
-    double even = 0, odd = 0;
-    even += w_parent * x_parent[J], even += w_side * x_near[J];
-    even += w_side * x_parent[J - 1], even += w_corner * x_near[J - 1];
-    odd += w_parent * x_parent[J], odd += w_side * x_near[J];
-    odd += w_side * x_parent[J + 1], odd += w_corner * x_near[J + 1];
-    x[2 * J] += even, x[2 * J + 1] += odd;
+    x[2 * J] += bilinear_correction(x_parent, x_near, J, J - 1);
+    x[2 * J + 1] += bilinear_correction(x_parent, x_near, J, J + 1);
   }
   for (int j = 2 * (coarse_nj - 1); j < F.nj; ++j) cell(j);
 }
