@@ -116,7 +116,7 @@ int main(int argc, char** argv) {
 
   // The state every kernel starts from.
   const grid::CGrid grid_start = cg;
-  const flow::AleFlowSolver::Checkpoint flow_start = solver.checkpoint();
+  const flow::FlowState flow_start = solver.checkpoint();
   const flow::FvMesh mesh = solver.mesh();
   std::vector<double> rel(mesh.faces());
   for (int f = 0; f < mesh.faces(); ++f) rel[f] = solver.flux()[f] - solver.grid_flux()[f];
@@ -129,7 +129,7 @@ int main(int argc, char** argv) {
   // A pressure problem of the step's size: the divergence of the predictor's fluxes.
   flow::PorousBaffle baffle = solver.porous_baffle();
   std::vector<double> gpx(nc, 0.0), gpy(nc, 0.0), fluxes = solver.flux(), div;
-  const std::vector<flow::PressureLink> links = baffle.prepare(mesh, solver.p(), gpx, gpy, dt / rho, fluxes);
+  const std::vector<flow::PressureLink> links = baffle.prepare(mesh, solver.p(), gpx, gpy, dt / rho, solver.porous_state(), fluxes);
   flow::predictor_fluxes(mesh, solver.boundaries(), solver.u(), solver.v(), solver.p(), gpx, gpy, dt / rho,
                          solver.grid_flux(), fluxes);
   flow::divergence(mesh, fluxes, div);

@@ -27,7 +27,7 @@ target_link_libraries(cosim_common PUBLIC nlohmann_json::nlohmann_json hdf5::hdf
 if(COSIM_BUILD_TESTS)
   add_executable(common_tests tests/test_config.cpp tests/test_recorder.cpp tests/test_geometry.cpp
     tests/test_standard_atmosphere.cpp tests/test_air_settings.cpp tests/test_mapping.cpp tests/test_state_archive.cpp
-    tests/test_tridiagonal.cpp tests/test_reduction.cpp)
+    tests/test_tridiagonal.cpp tests/test_reduction.cpp tests/test_state_fields.cpp)
   target_link_libraries(common_tests PRIVATE cosim_common GTest::gtest_main)
   gtest_discover_tests(common_tests)
 endif()

@@ -1,6 +1,7 @@
 #include "cosim/coupler/restart.hpp"
 
 #include "cosim/common/state_archive.hpp"
+#include "cosim/common/state_fields.hpp"
 #include "cosim/proto/messages.hpp"
 
 #include <cstdio>
@@ -90,11 +91,7 @@ std::optional<CheckpointInfo> latest_complete_checkpoint(const std::string& run_
 }
 
 void archive_interface_state(StateArchive& a, const std::string& name, InterfaceState& s) {
-  auto scope = a.scope(name);
-  a.field("x", s.x), a.field("y", s.y), a.field("u", s.u), a.field("v", s.v);
-  a.field("payload_position", s.payload_position);
-  a.field("payload_velocity", s.payload_velocity);
-  a.field("payload_force", s.payload_force);
+  archive_member(a, name, s);
 }
 
 std::string restart_mismatch(const nlohmann::json& part, const RestartIdentity& here) {

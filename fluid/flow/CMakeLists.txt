@@ -51,7 +51,8 @@ if(TARGET cosim_grid)
   target_link_libraries(fluid PRIVATE cosim_fluid_participant)
   if(COSIM_BUILD_TESTS)
     add_executable(fluid_participant_tests tests/test_surface_loads.cpp tests/test_checkpoint.cpp
-                                           tests/test_settings.cpp tests/test_porous_cgrid.cpp)
+                                           tests/test_settings.cpp tests/test_porous_cgrid.cpp
+                                           tests/test_state_lists.cpp)
     target_link_libraries(fluid_participant_tests PRIVATE cosim_fluid_participant GTest::gtest_main)
     gtest_discover_tests(fluid_participant_tests DISCOVERY_TIMEOUT 60)
   endif()

@@ -31,9 +31,7 @@ PorousLaw porous_law_from_rating(double rated_flow, double rated_dp, double f) {
 }
 
 PorousBaffle::PorousBaffle(const PorousLaw& law, std::vector<PorousFacePair> pairs)
-    : law_(law), pairs_(std::move(pairs)) {
-  state_.velocity.assign(pairs_.size(), 0.0), state_.flow.assign(pairs_.size(), 0.0);
-}
+    : law_(law), pairs_(std::move(pairs)) {}
 
 void PorousBaffle::check(const FvMesh& m, const Boundaries& bc) const {
   std::vector<char> used(m.faces(), 0);
@@ -59,21 +57,21 @@ void size_through(const FvMesh& m, const std::vector<PorousFacePair>& pairs, Bou
 
 }  // namespace
 
-void PorousBaffle::reset(const FvMesh& m, Boundaries& bc) {
-  state_.velocity.assign(pairs_.size(), 0.0), state_.flow.assign(pairs_.size(), 0.0);
+void PorousBaffle::reset(const FvMesh& m, Boundaries& bc, State& state) const {
+  state.velocity.assign(pairs_.size(), 0.0), state.flow.assign(pairs_.size(), 0.0);
   size_through(m, pairs_, bc);
   for (BoundarySide& side : bc.sides) std::fill(side.through.begin(), side.through.end(), 0.0);
 }
 
 std::vector<PressureLink> PorousBaffle::prepare(const FvMesh& m, const std::vector<double>& p,
                                                 const std::vector<double>& gx, const std::vector<double>& gy,
-                                                double dt_over_rho, std::vector<double>& F) {
+                                                double dt_over_rho, const State& state, std::vector<double>& F) {
   const std::size_t n = pairs_.size();
   lagged_.assign(n, 0.0), link_.assign(n, 0.0);
   std::vector<PressureLink> links(n);
   for (std::size_t k = 0; k < n; ++k) {
     const PorousFacePair& pr = pairs_[k];
-    const double S = pair_area(m, pr), R = law_.resistance(state_.velocity[k]);
+    const double S = pair_area(m, pr), R = law_.resistance(state.velocity[k]);
     const double dp =
         extrapolated_face_pressure(m, pr.from, p, gx, gy) - extrapolated_face_pressure(m, pr.to, p, gx, gy);
     lagged_[k] = S * dp / R;
@@ -85,7 +83,8 @@ std::vector<PressureLink> PorousBaffle::prepare(const FvMesh& m, const std::vect
   return links;
 }
 
-void PorousBaffle::correct(const FvMesh& m, const std::vector<double>& q, std::vector<double>& F, Boundaries& bc) {
+void PorousBaffle::correct(const FvMesh& m, const std::vector<double>& q, std::vector<double>& F, Boundaries& bc,
+                           State& state) {
   size_through(m, pairs_, bc);
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
     const PorousFacePair& pr = pairs_[k];
@@ -93,8 +92,8 @@ void PorousBaffle::correct(const FvMesh& m, const std::vector<double>& q, std::v
     const double Q = lagged_[k] + dq;
     F[pr.from] += outward(m, pr.from) * dq;
     F[pr.to] -= outward(m, pr.to) * dq;
-    state_.flow[k] = Q;
-    state_.velocity[k] = Q / pair_area(m, pr);
+    state.flow[k] = Q;
+    state.velocity[k] = Q / pair_area(m, pr);
     int i = 0, j = 0;
     const Side from_side = m.side(pr.from, &i), to_side = m.side(pr.to, &j);
     bc[from_side].through[i] = Q / m.area[pr.from];  // out of the fluid at from
@@ -102,9 +101,9 @@ void PorousBaffle::correct(const FvMesh& m, const std::vector<double>& q, std::v
   }
 }
 
-double PorousBaffle::total_flow() const {
+double PorousBaffle::total_flow(const State& state) {
   double sum = 0;
-  for (double Q : state_.flow) sum += Q;
+  for (double Q : state.flow) sum += Q;
   return sum;
 }
 

@@ -58,22 +58,22 @@ void extrapolate(const TimeWeights& w, const std::vector<double>& now, const std
 // converged, it is BDF2 with R fully implicit for the step's fluxes.
 void AleFlowSolver::bdf2_predictor(double dt, const TimeWeights& w, const std::vector<double>& rel,
                                    const std::vector<double>& fu, const std::vector<double>& fv, StepReport& report) {
-  const FvMesh& m = mesh_;
+  const FvMesh& m = state_.mesh;
   const int nc = m.cells();
   const double nu = props_.kinematic_viscosity;
-  extrapolate(w, u_, previous_.u, ue_);
-  extrapolate(w, v_, previous_.v, ve_);
+  extrapolate(w, state_.u, state_.previous.u, ue_);
+  extrapolate(w, state_.v, state_.previous.v, ve_);
   implicit_.assemble(m, nu, dt / w.a0, rel);
   const bool two_levels = w.a2 != 0.0;
   report.momentum_sweeps = 0;
   for (int pass = 0; pass < props_.implicit_max_corrections; ++pass) {
-    momentum_rate(m, bc_, nu, rel, ue_, ve_, work_, ru1_, rv1_);
+    momentum_rate(m, state_.bc, nu, rel, ue_, ve_, work_, ru1_, rv1_);
     for (int c = 0; c < nc; ++c) {
-      double su = w.a0 * m.volume[c] * ue_[c] + w.a1 * v_old_[c] * u_[c];
-      double sv = w.a0 * m.volume[c] * ve_[c] + w.a1 * v_old_[c] * v_[c];
+      double su = w.a0 * m.volume[c] * ue_[c] + w.a1 * v_old_[c] * state_.u[c];
+      double sv = w.a0 * m.volume[c] * ve_[c] + w.a1 * v_old_[c] * state_.v[c];
       if (two_levels) {
-        su += w.a2 * previous_.volume[c] * previous_.u[c];
-        sv += w.a2 * previous_.volume[c] * previous_.v[c];
+        su += w.a2 * state_.previous.volume[c] * state_.previous.u[c];
+        sv += w.a2 * state_.previous.volume[c] * state_.previous.v[c];
       }
       ru1_[c] = (dt * (ru1_[c] + fu[c]) - su) / w.a0;
       rv1_[c] = (dt * (rv1_[c] + fv[c]) - sv) / w.a0;
@@ -85,13 +85,13 @@ void AleFlowSolver::bdf2_predictor(double dt, const TimeWeights& w, const std::v
     for (int c = 0; c < nc; ++c) {
       ue_[c] += u1_[c], ve_[c] += v1_[c];
       change = std::max(change, std::max(std::abs(u1_[c]), std::abs(v1_[c])));
-      step_change = std::max(step_change, std::max(std::abs(ue_[c] - u_[c]), std::abs(ve_[c] - v_[c])));
+      step_change = std::max(step_change, std::max(std::abs(ue_[c] - state_.u[c]), std::abs(ve_[c] - state_.v[c])));
       size = std::max(size, std::max(std::abs(ue_[c]), std::abs(ve_[c])));
     }
     // Converged: the last correction is below the tolerance of the step's change (or at round-off of u).
     if (change <= props_.implicit_tolerance * step_change || change <= 1e-14 * size) break;
   }
-  u_.swap(ue_), v_.swap(ve_);
+  state_.u.swap(ue_), state_.v.swap(ve_);
 }
 
 }  // namespace cosim::flow

@@ -68,7 +68,7 @@ static void check_repeats(flow::Predictor predictor, double dt, flow::TimeScheme
   Fluid f(s, shape(0, dt), p);
   for (int n = 1; n <= 4; ++n) {
     const grid::CGrid saved_grid = f.grid;
-    const flow::AleFlowSolver::Checkpoint saved = f.solver.checkpoint();
+    const flow::FlowState saved = f.solver.checkpoint();
     f.step(n, dt);
     const std::vector<double> x1 = f.grid.grid().x, u1 = f.solver.u(), p1 = f.solver.p();
     for (int repeat = 0; repeat < 2; ++repeat) {

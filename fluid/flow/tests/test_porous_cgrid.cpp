@@ -62,7 +62,6 @@ TEST(PorousCGrid, DiskConservesMassAndFollowsTheLawAtEveryPair) {
     Disk d(small_grid(), spherical_cap(1.0, 0.0, 21, 0.0), p, law, 1.0);
     AleFlowSolver& s = d.solver;
     const FvMesh& m = s.mesh();
-    const PorousBaffle& b = s.porous_baffle();
     const int ni = m.ni, ms = d.grid.layout().surface_cells;
     double law_error = 0, dp_max = 0, worst = 0;
     StepReport rep;
@@ -76,7 +75,7 @@ TEST(PorousCGrid, DiskConservesMassAndFollowsTheLawAtEveryPair) {
     for (int n = 0; n < 40; ++n) {
       // The step's law: R(w_prev) w = dp, dp between the wall-face pressures of p^{n+1} extrapolated with
       // the gradient of p^n (lagged).
-      const std::vector<double> w_prev = b.state().velocity;
+      const std::vector<double> w_prev = s.porous_state().velocity;
       gradient(s.p());
       const std::vector<double> gx_n = gx, gy_n = gy;
       rep = s.advance(s.stable_dt(10.0));
@@ -86,7 +85,7 @@ TEST(PorousCGrid, DiskConservesMassAndFollowsTheLawAtEveryPair) {
         return s.p()[c] + gx_n[c] * (m.fx[f] - m.xc[c]) + gy_n[c] * (m.fy[f] - m.yc[c]);
       };
       for (int k = 0; k < ms; ++k) {
-        const double dp = lagged(ni - 1 - k) - lagged(k), w = b.state().velocity[k];
+        const double dp = lagged(ni - 1 - k) - lagged(k), w = s.porous_state().velocity[k];
         dp_max = std::max(dp_max, std::abs(dp));
         law_error = std::max(law_error, std::abs(law.resistance(w_prev[k]) * w - dp));
       }
@@ -106,12 +105,12 @@ TEST(PorousCGrid, DiskConservesMassAndFollowsTheLawAtEveryPair) {
       const double out = PorousBaffle::outward(m, f) * (s.flux()[f] - s.grid_flux()[f]);
       (i < ms ? upper : i >= ni - ms ? lower : skirt) += out;
     }
-    for (double Q : b.state().flow) sum_pairs += Q;
+    for (double Q : s.porous_state().flow) sum_pairs += Q;
     // The law between the loads' wall-face pressures (gradient of p^{n+1}) after 40 steps: the lag's share.
     const std::vector<double> pw = s.boundary_pressure(Side::South);
     double loads_error = 0, w_min = 1e9, w_max = -1e9;
     for (int k = 0; k < ms; ++k) {
-      const double w = b.state().velocity[k];
+      const double w = s.porous_state().velocity[k];
       loads_error = std::max(loads_error, std::abs(law.pressure_difference(w) - (pw[ni - 1 - k] - pw[k])) / dp_max);
       w_min = std::min(w_min, w), w_max = std::max(w_max, w);
     }

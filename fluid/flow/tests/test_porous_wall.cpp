@@ -78,14 +78,14 @@ Result run_to_steady(const Plate& c) {
   for (r.steps = 1; r.steps <= 4000; ++r.steps) {
     StepReport rep = s.advance(s.stable_dt(c.predictor == Predictor::Heun ? 0.5 : 5.0, 0.2));
     r.divergence = rep.max_divergence;
-    const double w = s.porous_baffle().state().velocity[0];
+    const double w = s.porous_state().velocity[0];
     if (r.steps > 10 && std::abs(w - last) < 1e-15 * w_exact) break;
     last = w;
   }
   const std::vector<double> p_from = s.boundary_pressure(Side::East), p_to = s.boundary_pressure(Side::West);
   const double dp_exact = kRho * kForce * kLength;
   for (int k = 0; k < c.nj; ++k) {
-    const double w = s.porous_baffle().state().velocity[k];
+    const double w = s.porous_state().velocity[k];
     r.w_error = std::max(r.w_error, std::abs(w - w_exact) / w_exact);
     r.law_error = std::max(r.law_error, std::abs(c.law.pressure_difference(w) - (p_from[k] - p_to[k])) / dp_exact);
   }
@@ -152,15 +152,15 @@ TEST(PorousWall, RepeatedStepIsBitForBit) {
   c.law = PorousLaw{6.0, 6.0};
   AleFlowSolver s = make_plate(c);
   for (int n = 0; n < 5; ++n) s.advance(0.02);
-  const AleFlowSolver::Checkpoint saved = s.checkpoint();
+  const FlowState saved = s.checkpoint();
   s.advance(0.02), s.advance(0.02);
-  const std::vector<double> u1 = s.u(), p1 = s.p(), w1 = s.porous_baffle().state().velocity;
+  const std::vector<double> u1 = s.u(), p1 = s.p(), w1 = s.porous_state().velocity;
   for (int repeat = 0; repeat < 2; ++repeat) {
     s.restore(saved);
     s.advance(0.02), s.advance(0.02);
     EXPECT_EQ(s.u(), u1);
     EXPECT_EQ(s.p(), p1);
-    EXPECT_EQ(s.porous_baffle().state().velocity, w1);
+    EXPECT_EQ(s.porous_state().velocity, w1);
   }
 }
 

@@ -2,6 +2,8 @@
 #include "cosim/structure/msd_adapter.hpp"
 
 #include "cosim/common/log.hpp"
+#include "cosim/common/state_fields.hpp"
+#include "cosim/structure/msd_adapter_state.hpp"
 #include "cosim/structure/msd_model.hpp"
 #include "cosim/structure/parameters.hpp"
 
@@ -90,8 +92,7 @@ class MsdAdapter : public StructureAdapter {
       throw std::runtime_error(o.str());
     }
     try {
-      if (loads.dp_start.empty())
-        model_.set_pressure(loads.dp);
+      if (loads.dp_start.empty()) model_.set_pressure(loads.dp);
       else
         model_.set_pressure_ramp(t, dt, loads.dp_start, loads.dp);
     } catch (const std::invalid_argument& e) {
@@ -165,10 +166,9 @@ class MsdAdapter : public StructureAdapter {
   }
   void restore_checkpoint() override { resume(checkpoint_); }
 
-  // Restart. The state between windows is the resume point (CVODE's y at t
-  // and the two warm starts, below), the held pressure, and the run's counts
-  // and peak. CVODE's
-  // history (order, step, Nordsieck array) cannot be saved: it must start
+  // Restart. The state between windows is the resume point
+  // (msd_adapter_state.hpp), the same the checkpoint copies, and the
+  // integrator's tallies. CVODE's history (order, step, Nordsieck array) cannot be saved: it must start
   // afresh from y at the checkpoint's window in the uninterrupted run as in
   // the restarted one. With implicit coupling every window does
   // (save_checkpoint()); with explicit coupling the checkpoint itself
@@ -179,25 +179,13 @@ class MsdAdapter : public StructureAdapter {
   void archive_state(StateArchive& a) override {
     if (a.saving() && !windows_restart_cvode_) integrator_->reinit(t_, integrator_->state_vector());
     auto s = a.scope("msd");
-    ResumePoint r = a.saving() ? resume_point() : ResumePoint();
-    std::vector<double> dp = model_.pressure();
-    IntegratorStats c = a.saving() ? integrator_->stats() : IntegratorStats();
-    a.field("t_s", r.t);
-    a.field("step", r.step);
-    a.field("y", r.y);
-    a.field("warm_start_psi_rad", r.warm.psi);
-    a.field("diagnosed_from_psi_rad", r.diagnosed_from.psi);
-    a.field("dp_pa", dp);
-    a.field("peak_force_n", peak_force_);
-    a.field("peak_time_s", peak_time_);
-    a.field("integrator_steps", c.steps), a.field("integrator_rhs_evals", c.rhs_evals);
-    a.field("integrator_jac_evals", c.jac_evals), a.field("integrator_newton_iters", c.newton_iters);
-    a.field("integrator_newton_fails", c.newton_fails), a.field("integrator_error_test_fails", c.error_test_fails);
-    a.field("integrator_jac_rhs_evals", c.jac_rhs_evals);
+    MsdResumePoint r = a.saving() ? resume_point() : MsdResumePoint();
+    IntegratorStats counts = a.saving() ? integrator_->stats() : IntegratorStats();
+    archive_fields(a, r);
+    archive_member(a, "integrator", counts);
     if (a.saving()) return;
-    if (!dp.empty()) model_.set_pressure(dp);
     resume(r);  // d_ as the uninterrupted run had it
-    integrator_->continue_counts(c);
+    integrator_->continue_counts(counts);
   }
 
   void finish() override {
@@ -244,21 +232,15 @@ class MsdAdapter : public StructureAdapter {
         pf, energy, power, steps;
   };
 
-  // Where a repeated step (the checkpoint) or a restart (archive_state) goes
-  // on from: the integrator's state y at t, the bulge angles' warm start the
-  // next step's first evaluation begins from, and the one the evaluation of
-  // d_ began from. The model keeps no memory (msd_model.hpp): with these the
-  // step evaluates bit for bit as the first attempt or the uninterrupted run.
-  struct ResumePoint {
-    double t = 0;
-    long step = 0;
-    std::vector<double> y;
-    BulgeAngleWarmStart warm, diagnosed_from;
-  };
-  ResumePoint resume_point() const { return {t_, step_, integrator_->state_vector(), system_.warm, diagnosed_from_}; }
-  void resume(const ResumePoint& r) {
+  MsdResumePoint resume_point() const {
+    return {t_,          step_,     integrator_->state_vector(), system_.warm, diagnosed_from_, model_.pressure(),
+            peak_force_, peak_time_};
+  }
+  void resume(const MsdResumePoint& r) {
     t_ = r.t;
     step_ = r.step;
+    if (!r.pressure.empty()) model_.set_pressure(r.pressure);
+    peak_force_ = r.peak_force, peak_time_ = r.peak_time;
     integrator_->reinit(t_, r.y);
     system_.warm = r.diagnosed_from;
     diagnose();
@@ -268,7 +250,7 @@ class MsdAdapter : public StructureAdapter {
   MsdModel model_;
   MsdOdeSystem system_;  // the integrator's f(t, y): the model with the bulge angles' warm start
   std::unique_ptr<OdeIntegrator> integrator_;
-  ResumePoint checkpoint_;
+  MsdResumePoint checkpoint_;
   MsdDiagnostics d_;
   double t_;
   long step_ = 0;

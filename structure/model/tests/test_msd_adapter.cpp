@@ -7,7 +7,9 @@
 // resume point (y and the two warm starts) is the whole state between windows.
 #include "cosim/common/recorder.hpp"
 #include "cosim/common/state_archive.hpp"
+#include "cosim/common/state_fields.hpp"
 #include "cosim/structure/msd_adapter.hpp"
+#include "cosim/structure/msd_adapter_state.hpp"
 
 #include <gtest/gtest.h>
 
@@ -113,3 +115,14 @@ TEST_P(MsdAdapterRepeat, ArchivedStateGoesOnAsTheUninterruptedRun) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Integrators, MsdAdapterRepeat, ::testing::Values("cvode", "rk2", "rk3"));
+
+// The structure's state list (msd_adapter_state.hpp): its visits name every
+// member, so the checkpoint (a copy) and the restart archive (the visit) agree.
+TEST(MsdStateList, EveryMemberIsVisited) {
+  cosim::structure::MsdResumePoint resume;
+  EXPECT_EQ(cosim::visited_field_count(resume), cosim::aggregate_field_count<cosim::structure::MsdResumePoint>());
+  cosim::structure::BulgeAngleWarmStart warm;
+  EXPECT_EQ(cosim::visited_field_count(warm), cosim::aggregate_field_count<cosim::structure::BulgeAngleWarmStart>());
+  cosim::structure::IntegratorStats counts;
+  EXPECT_EQ(cosim::visited_field_count(counts), cosim::aggregate_field_count<cosim::structure::IntegratorStats>());
+}

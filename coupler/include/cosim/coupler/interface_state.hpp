@@ -16,6 +16,13 @@ struct InterfaceState {
   std::size_t size() const { return x.size(); }
 };
 
+// Its members for a state list (cosim/common/state_fields.hpp).
+template <class Field>
+void visit_state(InterfaceState& s, Field&& field) {
+  field("x", s.x), field("y", s.y), field("u", s.u), field("v", s.v), field("payload_position", s.payload_position);
+  field("payload_velocity", s.payload_velocity), field("payload_force", s.payload_force);
+}
+
 // The fluid's side: pressure difference at the structure's canopy nodes,
 // lower (concave, inside) surface minus upper surface [Pa].
 // Over a coupling window [t, t + dt] the structure holds dp (the loads at

@@ -57,12 +57,44 @@ struct StepReport {
   int momentum_sweeps = 0;      // implicit predictor: Gauss–Seidel sweeps (0 for Heun)
 };
 
+template <class Field>
+void visit_state(StepReport& r, Field&& field) {
+  field("pressure_iterations", r.pressure_iterations), field("pressure_residual", r.pressure_residual);
+  field("max_divergence", r.max_divergence), field("momentum_sweeps", r.momentum_sweeps);
+}
+
 struct WallForce {
   double pressure_x = 0, pressure_y = 0;  // force of the fluid on the body per radian (or per metre) [N]
   double viscous_x = 0, viscous_y = 0;
   // Rate of work of the fluid on the body's moving wall, per radian (or per metre) [W].
   double pressure_power = 0, viscous_power = 0;
 };
+
+// The flow between two steps: what a step reads and changes
+// (state_fields.hpp: checkpoints and restart archives follow from it).
+struct FlowState {
+  StructuredGrid grid, next;  // the grid at t, and the one the next step moves to (when moved)
+  bool moved = false;
+  FvMesh mesh;                          // of grid
+  Boundaries bc;                        // boundary values for the next step
+  std::vector<double> u, v;             // cell velocities [m/s]
+  std::vector<double> p;                // cell pressure [Pa]
+  std::vector<double> flux, grid_flux;  // fluid and grid face volume fluxes [m^3/s per radian, or m^2/s]
+  std::vector<double> q;                // the last projection's potential, the next solve's start [m^2/s]
+  std::vector<double> gpx, gpy;         // cell gradient of p, lagged for the boundary extrapolation [Pa/m]
+  double t = 0.0;                       // [s]
+  long step = 0;
+  PorousBaffle::State porous;  // the last through-flow: the next step's linearisation
+  PreviousTimeLevel previous;  // BDF2: the level n-1 (empty with Euler)
+};
+
+template <class Field>
+void visit_state(FlowState& s, Field&& field) {
+  field("grid", s.grid), field("next", s.next), field("moved", s.moved), field("mesh", s.mesh), field("bc", s.bc);
+  field("u", s.u), field("v", s.v), field("p", s.p), field("flux", s.flux), field("grid_flux", s.grid_flux);
+  field("q", s.q), field("gpx", s.gpx), field("gpy", s.gpy), field("t_s", s.t), field("step", s.step);
+  field("porous", s.porous), field("bdf2_previous_level", s.previous);
+}
 
 class AleFlowSolver {
  public:
@@ -71,8 +103,8 @@ class AleFlowSolver {
 
   AleFlowSolver(const StructuredGrid& grid, Geometry geometry, const FlowProperties& properties);
 
-  Boundaries& boundaries() { return bc_; }
-  const Boundaries& boundaries() const { return bc_; }
+  Boundaries& boundaries() { return state_.bc; }
+  const Boundaries& boundaries() const { return state_.bc; }
   void set_source(Source s) { source_ = std::move(s); }
   // A porous baffle between pairs of Wall faces (porous_wall.hpp); the sides'
   // kinds must be set. Its through-flow starts at zero (solid) and is implicit
@@ -89,42 +121,35 @@ class AleFlowSolver {
   void move_grid(const StructuredGrid& next);
   StepReport advance(double dt);
 
-  // Implicit coupling: everything a step reads, so that restore() followed by
-  // the same advance() repeats it bit for bit. The pressure operator is rebuilt
-  // after both, as it is after every grid motion.
-  struct Checkpoint {
-    StructuredGrid grid, next;
-    bool moved = false;
-    FvMesh mesh;
-    Boundaries bc;
-    std::vector<double> u, v, p, flux, grid_flux, q, gpx, gpy;
-    double t = 0.0;
-    long step = 0;
-    PorousBaffle::State porous;  // the last through-flow (the next step's linearisation)
-    PreviousTimeLevel previous;  // BDF2: the level n-1 (empty with Euler)
-  };
-  Checkpoint checkpoint();
-  // The same into an existing checkpoint, reusing its storage (no allocation
-  // once it has held one: the implicit coupling saves one every window).
-  void checkpoint_into(Checkpoint& c);
-  void restore(const Checkpoint& c);
-  // Restart (docs/restart.md): the same state to a checkpoint file and back
-  // (saved or loaded); a time level added to Checkpoint is added here too.
+  // Implicit coupling and restart: everything a step reads and changes, so
+  // that restoring it and taking the same step repeats the step bit for bit,
+  // and archiving it (docs/restart.md) continues the run bit for bit. The
+  // in-memory checkpoint is a copy of it (its vectors reuse their storage);
+  // the pressure operator is rebuilt after a restore, as after every grid motion.
+  const FlowState& state() const { return state_; }
+  FlowState checkpoint() {
+    FlowState c;
+    checkpoint_into(c);
+    return c;
+  }
+  void checkpoint_into(FlowState& c);
+  void restore(const FlowState& c);
   void archive_state(StateArchive& a);
   // Largest stable step for the given CFL number (convection + diffusion) [s],
   // from the last step's relative fluxes plus, on every face, `extra_speed`
   // (e.g. the body's speed before the flow has felt it) [m/s].
   double stable_dt(double cfl, double extra_speed = 0.0) const;
 
-  double time() const { return t_; }
-  long steps() const { return step_; }
-  const FvMesh& mesh() const { return mesh_; }
-  const StructuredGrid& grid() const { return grid_; }
-  const std::vector<double>& u() const { return u_; }
-  const std::vector<double>& v() const { return v_; }
-  const std::vector<double>& p() const { return p_; }
-  const std::vector<double>& flux() const { return flux_; }
-  const std::vector<double>& grid_flux() const { return grid_flux_; }
+  double time() const { return state_.t; }
+  long steps() const { return state_.step; }
+  const FvMesh& mesh() const { return state_.mesh; }
+  const StructuredGrid& grid() const { return state_.grid; }
+  const std::vector<double>& u() const { return state_.u; }
+  const std::vector<double>& v() const { return state_.v; }
+  const std::vector<double>& p() const { return state_.p; }
+  const std::vector<double>& flux() const { return state_.flux; }
+  const std::vector<double>& grid_flux() const { return state_.grid_flux; }
+  const PorousBaffle::State& porous_state() const { return state_.porous; }
   const FlowProperties& properties() const { return props_; }
   // Pressure at the faces of a boundary side, extrapolated linearly from the cells [Pa].
   std::vector<double> boundary_pressure(Side side) const;
@@ -150,19 +175,11 @@ class AleFlowSolver {
 
   Geometry geometry_;
   FlowProperties props_;
-  StructuredGrid grid_, next_;
-  bool moved_ = false;
-  FvMesh mesh_;
-  Boundaries bc_;
   Source source_;
   PorousBaffle baffle_;
   PressureSolver pressure_solver_;
   bool operator_current_ = false;
-  std::vector<double> u_, v_, p_, flux_, grid_flux_, q_;
-  std::vector<double> gpx_, gpy_;  // cell gradient of p (lagged for boundary extrapolation)
-  double t_ = 0.0;
-  long step_ = 0;
-  PreviousTimeLevel previous_;  // BDF2's level n-1, state (checkpointed)
+  FlowState state_;
   // Work arrays.
   MomentumWorkspace work_;
   ImplicitMomentum implicit_;

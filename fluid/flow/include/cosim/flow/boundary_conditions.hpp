@@ -43,6 +43,16 @@ struct Boundaries {
   void resize(const FvMesh& mesh);
 };
 
+// Their members for a state list (state_fields.hpp).
+template <class Field>
+void visit_state(BoundarySide& b, Field&& field) {
+  field("kind", b.kind), field("u", b.u), field("v", b.v), field("through", b.through);
+}
+template <class Field>
+void visit_state(Boundaries& b, Field&& field) {
+  field("sides", b.sides);
+}
+
 // Velocity at a boundary face for gradients and viscous fluxes, given the
 // inner cell's velocity (up, vp).
 void boundary_velocity(const FvMesh& mesh, const Boundaries& bc, int face, double up, double vp, double& ub,

@@ -64,6 +64,16 @@ struct FvMesh {
   int inner_cell(int f) const { return minus[f] >= 0 ? minus[f] : plus[f]; }
 };
 
+// Its members for a state list (state_fields.hpp).
+template <class Field>
+void visit_state(FvMesh& m, Field&& field) {
+  field("ni", m.ni), field("nj", m.nj), field("geometry", m.geometry);
+  field("volume", m.volume), field("xc", m.xc), field("yc", m.yc), field("wedge", m.wedge);
+  field("sx", m.sx), field("sy", m.sy), field("fx", m.fx), field("fy", m.fy), field("area", m.area);
+  field("minus", m.minus), field("plus", m.plus), field("plus_weight", m.plus_weight);
+  field("normal_coeff", m.normal_coeff);
+}
+
 // Builds all metrics of grid g.
 FvMesh build_mesh(const StructuredGrid& g, Geometry geometry);
 // Recomputes the geometric metrics of m for grid g of the same size (the moved

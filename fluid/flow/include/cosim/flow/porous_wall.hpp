@@ -69,26 +69,25 @@ class PorousBaffle {
 
   // Throws unless every face is a boundary face of a Wall side, used once.
   void check(const FvMesh& mesh, const Boundaries& bc) const;
-  // Solid again (w = 0, no through velocity): the initial projection.
-  void reset(const FvMesh& mesh, Boundaries& bc);
-
-  // Step part 1, after the predictor fluxes: the links of the pressure
-  // equation and the lagged part of Q added to the pair faces' fluxes.
-  // p, gpx, gpy: p^n and its cell gradient on this step's grid.
-  std::vector<PressureLink> prepare(const FvMesh& mesh, const std::vector<double>& p, const std::vector<double>& gpx,
-                                    const std::vector<double>& gpy, double dt_over_rho, std::vector<double>& flux);
-  // Step part 2, after the pressure solve: Q with the increment q, the pair
-  // faces' fluxes, w, and the boundary through velocities.
-  void correct(const FvMesh& mesh, const std::vector<double>& q, std::vector<double>& flux, Boundaries& bc);
-
-  // The state between steps (checkpoints): w of the last step [m/s] and Q [m^3/s per radian].
+  // The through-flow between steps: w of the last step [m/s] and Q [m^3/s
+  // per radian] per pair; part of the flow's state (FlowState), passed in.
   struct State {
     std::vector<double> velocity, flow;
   };
-  const State& state() const { return state_; }
-  void restore(const State& s) { state_ = s; }
-  double total_flow() const;  // sum of Q over the pairs [m^3/s per radian]
-
+  // Solid again (w = 0, no through velocity): the initial projection.
+  void reset(const FvMesh& mesh, Boundaries& bc, State& state) const;
+  // Step part 1, after the predictor fluxes: the links of the pressure
+  // equation and the lagged part of Q added to the pair faces' fluxes,
+  // linearised about `state`'s w. p, gpx, gpy: p^n and its cell gradient on
+  // this step's grid.
+  std::vector<PressureLink> prepare(const FvMesh& mesh, const std::vector<double>& p, const std::vector<double>& gpx,
+                                    const std::vector<double>& gpy, double dt_over_rho, const State& state,
+                                    std::vector<double>& flux);
+  // Step part 2, after the pressure solve: Q with the increment q, the pair
+  // faces' fluxes, w and Q into `state`, and the boundary through velocities.
+  void correct(const FvMesh& mesh, const std::vector<double>& q, std::vector<double>& flux, Boundaries& bc,
+               State& state);
+  static double total_flow(const State& state);  // sum of Q over the pairs [m^3/s per radian]
   // Outward orientation of a boundary face's S relative to its inner cell (+1 or -1).
   static double outward(const FvMesh& mesh, int face) { return mesh.minus[face] >= 0 ? 1.0 : -1.0; }
   static double pair_area(const FvMesh& mesh, const PorousFacePair& p) {
@@ -98,9 +97,14 @@ class PorousBaffle {
  private:
   PorousLaw law_;
   std::vector<PorousFacePair> pairs_;
-  State state_;
   std::vector<double> lagged_, link_;  // this step's (S / R) dp_lagged and k per pair
 };
+
+// Its members for a state list (state_fields.hpp).
+template <class Field>
+void visit_state(PorousBaffle::State& s, Field&& field) {
+  field("velocity", s.velocity), field("flow", s.flow);
+}
 
 // The thin shell's pairs on the South (j = 0) wall of a C-grid: lower surface
 // face ni - 1 - k (from, the inside) with upper face k (to), k < surface_cells;

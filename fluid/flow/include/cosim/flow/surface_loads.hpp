@@ -39,6 +39,16 @@ SurfacePressure surface_pressure(const std::vector<double>& wall_face_p, const g
 struct NodeLoads {
   std::vector<double> dp, upper, lower;
 };
+
+// Their members for a state list (state_fields.hpp) [Pa].
+template <class Field>
+void visit_state(SurfacePressure& s, Field&& field) {
+  field("upper_pa", s.upper), field("lower_pa", s.lower);
+}
+template <class Field>
+void visit_state(NodeLoads& s, Field&& field) {
+  field("dp_pa", s.dp), field("upper_pa", s.upper), field("lower_pa", s.lower);
+}
 NodeLoads node_loads(const SurfacePressure& sp, const grid::SurfaceLayout& layout, const Meridian& structure,
                      int degree);
 // kinematic_degree: the degree of the structure -> CFD surface map (the grid's

@@ -48,6 +48,13 @@ struct PreviousTimeLevel {
   std::vector<double> flux;    // fluid face fluxes of level n-1 [m^3/s per radian or m^2/s]
 };
 
+// Its members for a state list (state_fields.hpp).
+template <class Field>
+void visit_state(PreviousTimeLevel& l, Field&& field) {
+  field("valid", l.valid), field("dt_s", l.dt), field("u", l.u), field("v", l.v), field("volume", l.volume);
+  field("swept", l.swept), field("flux", l.flux);
+}
+
 struct TimeWeights {
   double a0 = 1.0, a1 = -1.0, a2 = 0.0;  // d(V u)/dt ~ (a0 (V u)^{n+1} + a1 (V u)^n + a2 (V u)^{n-1}) / dt
   double ratio = 0.0;                    // w = dt / dt_prev, the extrapolation factor (0: Euler)

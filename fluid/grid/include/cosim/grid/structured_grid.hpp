@@ -30,6 +30,12 @@ struct StructuredGrid {
   double Y(int i, int j) const { return y[at(i, j)]; }
 };
 
+// Its members for a state list (state_fields.hpp): the names of archive_grid.
+template <class Field>
+void visit_state(StructuredGrid& g, Field&& field) {
+  field("ni", g.ni), field("nj", g.nj), field("x", g.x), field("y", g.y);
+}
+
 // Restart: a grid as entries NAME/ni, NAME/nj, NAME/x, NAME/y (saved or loaded).
 inline void archive_grid(StateArchive& a, const std::string& name, StructuredGrid& g) {
   auto s = a.scope(name);
