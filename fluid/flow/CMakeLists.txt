@@ -33,7 +33,8 @@ if(COSIM_BUILD_TESTS)
     tests/test_stokes_plate.cpp
     tests/test_womersley.cpp
     tests/test_porous_wall.cpp
-    tests/test_threads.cpp)
+    tests/test_threads.cpp
+    tests/test_viscosity.cpp)
   target_link_libraries(flow_tests PRIVATE cosim_flow cosim_grid GTest::gtest_main)
   gtest_discover_tests(flow_tests DISCOVERY_TIMEOUT 60)
 endif()

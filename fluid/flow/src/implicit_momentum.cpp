@@ -11,14 +11,14 @@
 
 namespace cosim::flow {
 
-void ImplicitMomentum::assemble(const FvMesh& m, double nu, double dt, const std::vector<double>& mflux) {
+void ImplicitMomentum::assemble(const FvMesh& m, const Viscosity& nu, double dt, const std::vector<double>& mflux) {
   mesh_ = &m;
   const int nc = m.cells(), nf = m.faces();
   diag_v_ = m.volume;
   to_minus_.assign(nf, 0.0), to_plus_.assign(nf, 0.0);
   for (int f = 0; f < nf; ++f) {
     const int a = m.minus[f], b = m.plus[f];
-    const double diffusion = nu * m.normal_coeff[f];
+    const double diffusion = nu.at_face(f) * m.normal_coeff[f];
     if (a >= 0 && b >= 0) {
       // Upwind: the downwind row takes the upwind cell's value, the upwind row loses it.
       const double forward = std::max(mflux[f], 0.0), backward = std::max(-mflux[f], 0.0);
@@ -32,7 +32,7 @@ void ImplicitMomentum::assemble(const FvMesh& m, double nu, double dt, const std
   }
   diag_u_ = diag_v_;
   if (m.geometry == Geometry::Axisymmetric)
-    for (int c = 0; c < nc; ++c) diag_u_[c] += dt * nu * m.wedge[c] / m.xc[c];
+    for (int c = 0; c < nc; ++c) diag_u_[c] += dt * nu.at_cell(c) * m.wedge[c] / m.xc[c];
   factor_lines();
 }
 
@@ -49,8 +49,12 @@ void ImplicitMomentum::factor_lines() {
   auto system = [&](int i, int k) -> RatioFactors {
     const int base = m.cell(i, 0);
     LineFactors& f = factors_[k];
-    return {to_plus_.data() + m.eta_face(i, 0), diag[k]->data() + base, to_minus_.data() + m.eta_face(i, 1),
-            f.inv.data() + base, f.low.data() + base, f.ratio.data() + base};
+    return {to_plus_.data() + m.eta_face(i, 0),
+            diag[k]->data() + base,
+            to_minus_.data() + m.eta_face(i, 1),
+            f.inv.data() + base,
+            f.low.data() + base,
+            f.ratio.data() + base};
   };
   int i = 0;
   for (; i + 1 < ni; i += 2) factor_ratio<4>(nj, {system(i, 0), system(i, 1), system(i + 1, 0), system(i + 1, 1)});
@@ -67,8 +71,8 @@ void ImplicitMomentum::factor_lines() {
 // solution is scratch[k nj ...].
 template <int K>
 std::array<double, K> ImplicitMomentum::relax_lines(int i, const Components<const LineFactors, K>& factors,
-                                                   const Components<const double, K>& r,
-                                                   const Components<double, K>& d, double* scratch) const {
+                                                    const Components<const double, K>& r,
+                                                    const Components<double, K>& d, double* scratch) const {
   const FvMesh& m = *mesh_;
   const int ni = m.ni, nj = m.nj, base = m.cell(i, 0);
   const double* from_before = to_plus_.data() + m.xi_face(i, 0);
@@ -110,9 +114,9 @@ std::array<double, K> ImplicitMomentum::relax_lines(int i, const Components<cons
 // component the largest change and the largest |d| after it.
 template <int K>
 std::array<std::array<double, 2>, K> ImplicitMomentum::symmetric_sweep(const Components<const LineFactors, K>& factors,
-                                                                      const Components<const double, K>& r,
-                                                                      const Components<double, K>& d,
-                                                                      double* scratch) const {
+                                                                       const Components<const double, K>& r,
+                                                                       const Components<double, K>& d,
+                                                                       double* scratch) const {
   const int ni = mesh_->ni, nc = mesh_->cells();
   std::array<std::array<double, 2>, K> sweep{};
   auto relax = [&](int i) {

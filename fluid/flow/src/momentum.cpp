@@ -5,7 +5,7 @@
 
 namespace cosim::flow {
 
-void momentum_rate(const FvMesh& m, const Boundaries& bc, double nu, const std::vector<double>& mflux,
+void momentum_rate(const FvMesh& m, const Boundaries& bc, const Viscosity& nu, const std::vector<double>& mflux,
                    const std::vector<double>& u, const std::vector<double>& v, MomentumWorkspace& w,
                    std::vector<double>& ru, std::vector<double>& rv) {
   const int nc = m.cells(), nf = m.faces();
@@ -35,7 +35,8 @@ void momentum_rate(const FvMesh& m, const Boundaries& bc, double nu, const std::
       double tx = m.sx[f] - an * ddx, ty = m.sy[f] - an * ddy;
       double du = an * (u[b] - u[a]) + (wa * w.gux[a] + wb * w.gux[b]) * tx + (wa * w.guy[a] + wb * w.guy[b]) * ty;
       double dv = an * (v[b] - v[a]) + (wa * w.gvx[a] + wb * w.gvx[b]) * tx + (wa * w.gvy[a] + wb * w.gvy[b]) * ty;
-      double fu = nu * du - mf * uf, fv = nu * dv - mf * vf;  // transfer from a to b is -(this)
+      const double nu_f = nu.at_face(f);
+      double fu = nu_f * du - mf * uf, fv = nu_f * dv - mf * vf;  // transfer from a to b is -(this)
       ru[a] += fu, rv[a] += fv;
       ru[b] -= fu, rv[b] -= fv;
     } else {
@@ -55,12 +56,13 @@ void momentum_rate(const FvMesh& m, const Boundaries& bc, double nu, const std::
       // gradient (without it a skewed boundary row is first order).
       double an = m.normal_coeff[f];
       double tx = out * m.sx[f] - an * (m.fx[f] - m.xc[c]), ty = out * m.sy[f] - an * (m.fy[f] - m.yc[c]);
-      ru[c] += nu * (an * (w.ub[f] - u[c]) + w.gux[c] * tx + w.guy[c] * ty) - outflow * uf;
-      rv[c] += nu * (an * (w.vb[f] - v[c]) + w.gvx[c] * tx + w.gvy[c] * ty) - outflow * vf;
+      const double nu_f = nu.at_face(f);
+      ru[c] += nu_f * (an * (w.ub[f] - u[c]) + w.gux[c] * tx + w.guy[c] * ty) - outflow * uf;
+      rv[c] += nu_f * (an * (w.vb[f] - v[c]) + w.gvx[c] * tx + w.gvy[c] * ty) - outflow * vf;
     }
   }
   if (m.geometry == Geometry::Axisymmetric)
-    for (int c = 0; c < nc; ++c) ru[c] -= nu * u[c] * m.wedge[c] / m.xc[c];
+    for (int c = 0; c < nc; ++c) ru[c] -= nu.at_cell(c) * u[c] * m.wedge[c] / m.xc[c];
 }
 
 }  // namespace cosim::flow

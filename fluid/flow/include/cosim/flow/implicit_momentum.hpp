@@ -18,6 +18,7 @@
 #pragma once
 
 #include "cosim/flow/fv_mesh.hpp"
+#include "cosim/flow/viscosity.hpp"
 
 #include <array>
 #include <vector>
@@ -32,7 +33,7 @@ struct ImplicitSolveReport {
 class ImplicitMomentum {
  public:
   // Assembles V_new - dt J for the relative fluxes of this step [m^3/s per radian].
-  void assemble(const FvMesh& mesh, double nu, double dt, const std::vector<double>& relative_flux);
+  void assemble(const FvMesh& mesh, const Viscosity& nu, double dt, const std::vector<double>& relative_flux);
   // Solves for both velocity increments; ru, rv are the right-hand sides
   // [m^4/s per radian], du, dv start from zero. The two components on two
   // threads when compute_threads() > 1 (cosim/common/threads.hpp), with the same bits.

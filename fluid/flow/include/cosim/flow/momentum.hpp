@@ -11,12 +11,14 @@
 // two-point part a_f (u_N - u_P), a_f = |S|^2 / (S . d), and the non-orthogonal
 // correction from the interpolated cell gradients, second order on smooth grids.
 // Axisymmetric radial momentum adds the hoop viscous stress -nu u_r V / r^2
-// (= -nu u_r wedge / r_c). The radial pressure source p V / r_c is part of the
+// (= -nu u_r wedge / r_c). nu is the molecular viscosity, or with a turbulence
+// model the effective one by face and cell (viscosity.hpp). The radial pressure source p V / r_c is part of the
 // wedge-aware Gauss gradient (gradients.hpp).
 #pragma once
 
 #include "cosim/flow/boundary_conditions.hpp"
 #include "cosim/flow/fv_mesh.hpp"
+#include "cosim/flow/viscosity.hpp"
 
 #include <vector>
 
@@ -29,8 +31,8 @@ struct MomentumWorkspace {
 };
 
 // R(u) for both components [m^4/s^2 per radian, i.e. V times an acceleration].
-void momentum_rate(const FvMesh& mesh, const Boundaries& bc, double nu, const std::vector<double>& relative_flux,
-                   const std::vector<double>& u, const std::vector<double>& v, MomentumWorkspace& work,
-                   std::vector<double>& ru, std::vector<double>& rv);
+void momentum_rate(const FvMesh& mesh, const Boundaries& bc, const Viscosity& nu,
+                   const std::vector<double>& relative_flux, const std::vector<double>& u, const std::vector<double>& v,
+                   MomentumWorkspace& work, std::vector<double>& ru, std::vector<double>& rv);
 
 }  // namespace cosim::flow
