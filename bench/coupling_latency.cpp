@@ -15,7 +15,7 @@
 // (the C-9: 3e-3,1.3e-3); the structure's part is subtracted from the round
 // trip, so what is printed is still the cost of the two messages.
 #include "cosim/common/command_line.hpp"
-#include "cosim/coupler/coupling_scheme.hpp"
+#include "cosim/coupler/coupling_engine.hpp"
 #include "cosim/coupler/participant.hpp"
 
 #include <sys/wait.h>

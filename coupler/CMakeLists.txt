@@ -9,7 +9,7 @@ add_library(cosim_coupler
   src/coupling_records.cpp
   src/fluid_side.cpp
   src/structure_side.cpp
-  src/coupling_strategy.cpp
+  src/coupling_scheme.cpp
   src/explicit_scheme.cpp
   src/implicit_scheme.cpp
   src/convergence_measure.cpp

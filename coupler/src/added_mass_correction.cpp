@@ -27,21 +27,22 @@ std::vector<double> normal_acceleration(const InterfaceState& before, const Inte
 }
 
 AddedMassCorrection::AddedMassCorrection(const AddedMassSettings& settings, std::size_t n)
-    : enabled_(settings.enabled), mass_per_area_(n, settings.mass_per_area), acceleration_(n, 0.0) {}
+    : mass_per_area_(n, settings.mass_per_area), acceleration_(n, 0.0) {}
 
 void AddedMassCorrection::install(StructureAdapter& solver) const {
-  if (!enabled_) return;
   if (!solver.can_add_interface_mass())
     throw CouplingError(proto::ErrorCode::SolverFailure,
                         "coupling.added_mass: this structure solver cannot carry an interface added mass");
   solver.set_interface_added_mass(mass_per_area_);
 }
 
-InterfaceLoads AddedMassCorrection::corrected(const std::vector<double>& dp) const {
-  InterfaceLoads loads{dp};
-  if (enabled_)
-    for (std::size_t i = 0; i < loads.dp.size(); ++i) loads.dp[i] += mass_per_area_[i] * acceleration_[i];
-  return loads;
+InterfaceLoads AddedMassCorrection::window_loads(InterfaceLoads iterate) {
+  for (std::size_t i = 0; i < iterate.dp.size(); ++i) iterate.dp[i] += mass_per_area_[i] * acceleration_[i];
+  return iterate;
+}
+
+void AddedMassCorrection::window_closed(const InterfaceState& start, const InterfaceState& end, double dt) {
+  acceleration_ = normal_acceleration(start, end, dt);
 }
 
 void AddedMassCorrection::archive(StateArchive& a) {
@@ -49,8 +50,9 @@ void AddedMassCorrection::archive(StateArchive& a) {
   a.field("normal_acceleration_m_s2", acceleration_);
 }
 
-void AddedMassCorrection::window_closed(const InterfaceState& before, const InterfaceState& after, double dt) {
-  if (enabled_) acceleration_ = normal_acceleration(before, after, dt);
+std::unique_ptr<LoadPart> make_added_mass_correction(const AddedMassSettings& settings, std::size_t n) {
+  if (!settings.enabled) return nullptr;
+  return std::make_unique<AddedMassCorrection>(settings, n);
 }
 
 }  // namespace cosim

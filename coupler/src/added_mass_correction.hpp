@@ -13,7 +13,9 @@
 #include "cosim/coupler/adapters.hpp"
 #include "cosim/coupler/coupling_settings.hpp"
 #include "cosim/coupler/interface_state.hpp"
+#include "load_part.hpp"
 
+#include <memory>
 #include <vector>
 
 namespace cosim {
@@ -25,24 +27,27 @@ void node_normals(const InterfaceState& s, std::vector<double>& nx, std::vector<
 // normals of `after` [m/s^2].
 std::vector<double> normal_acceleration(const InterfaceState& before, const InterfaceState& after, double dt);
 
-class AddedMassCorrection {
+class AddedMassCorrection : public LoadPart {
  public:
+  // mu = settings.mass_per_area at each of the n nodes.
   AddedMassCorrection(const AddedMassSettings& settings, std::size_t n);
-  bool enabled() const { return enabled_; }
   // Gives the structure its added mass; throws CouplingError when it cannot carry one.
-  void install(StructureAdapter& solver) const;
-  // dp' = dp + mu a (unchanged when disabled).
-  InterfaceLoads corrected(const std::vector<double>& dp) const;
-  // The window from `before` to `after` (dt long) has converged: its normal
+  void install(StructureAdapter& solver) const override;
+  // dp' = dp + mu a.
+  InterfaceLoads window_loads(InterfaceLoads iterate) override;
+  // The window from `start` to `end` (dt long) has converged: its normal
   // acceleration corrects the next window's loads.
-  void window_closed(const InterfaceState& before, const InterfaceState& after, double dt);
+  void window_closed(const InterfaceState& start, const InterfaceState& end, double dt) override;
   // Restart: the last window's acceleration (saved or loaded).
-  void archive(StateArchive& a);
+  void archive(StateArchive& a) override;
 
  private:
-  bool enabled_;
   std::vector<double> mass_per_area_;  // [kg/m^2] at each node
   std::vector<double> acceleration_;   // [m/s^2] normal acceleration of the last window
 };
+
+// The explicit scheme's load part: the correction when coupling.added_mass
+// is given, none otherwise.
+std::unique_ptr<LoadPart> make_added_mass_correction(const AddedMassSettings& settings, std::size_t n);
 
 }  // namespace cosim

@@ -19,7 +19,7 @@ double tolerance(double t) { return 1e-9 * std::max(1.0, std::abs(t)); }
 
 }  // namespace
 
-Checkpoints::Checkpoints(const SchemeContext& c)
+Checkpoints::Checkpoints(const EngineContext& c)
     : plan_(c.restart), recorder_(c.recorder), t_start_(c.run.t_start), every_(c.run.checkpoint_every) {}
 
 bool Checkpoints::due(const TimeWindow& w, bool last) const {

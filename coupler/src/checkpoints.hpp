@@ -5,7 +5,7 @@
 
 #include "cosim/common/recorder.hpp"
 #include "cosim/common/state_archive.hpp"
-#include "cosim/coupler/coupling_scheme.hpp"
+#include "cosim/coupler/coupling_engine.hpp"
 #include "cosim/coupler/interface_state.hpp"
 #include "time_window.hpp"
 
@@ -15,7 +15,7 @@ namespace cosim {
 
 class Checkpoints {
  public:
-  explicit Checkpoints(const SchemeContext& c);
+  explicit Checkpoints(const EngineContext& c);
   bool enabled() const { return plan_ != nullptr && every_ > 0.0; }
   // Window w (its start) is due: the first at or after the next multiple of
   // run.checkpoint_every_s from t_start, or the run's last (`last`). Both

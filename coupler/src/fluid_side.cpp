@@ -1,5 +1,5 @@
 // The coupling engine of the fluid side: one loop over time windows for every
-// scheme (coupling_strategy.hpp). The fluid owns the time step and the end of
+// scheme (coupling_scheme.hpp). The fluid owns the time step and the end of
 // the run; per window:
 //   open     choose dt (PROTOCOL.md §6) and the first iterate's loads;
 //   iterate  send LOADS -> (first iteration: record the window's start and
@@ -14,12 +14,12 @@
 // at its start, the initial state (start() is given it again on a restart),
 // the scheme's and the solver's state. A restarted run loads them after
 // start() and goes on from that window.
-#include "cosim/coupler/coupling_scheme.hpp"
+#include "cosim/coupler/coupling_engine.hpp"
 
 #include "checkpoints.hpp"
 #include "cosim/coupler/interface_messages.hpp"
 #include "coupling_records.hpp"
-#include "coupling_strategy.hpp"
+#include "coupling_scheme.hpp"
 #include "interface_checks.hpp"
 #include "wall_clock.hpp"
 
@@ -27,11 +27,11 @@ namespace cosim {
 
 using proto::MessageType;
 
-SchemeSummary run_fluid_side(const SchemeContext& c, FluidAdapter& solver) {
+EngineSummary run_fluid_side(const EngineContext& c, FluidAdapter& solver) {
   Participant& link = c.link;
-  std::unique_ptr<FluidStrategy> scheme = make_fluid_strategy(c.coupling);
+  std::unique_ptr<FluidScheme> scheme = make_fluid_scheme(c.coupling);
   scheme->require(solver);
-  SchemeSummary summary;
+  EngineSummary summary;
   WallClock coupling_clock(summary.wall_coupling), solver_clock(summary.wall_solver);
   Checkpoints checkpoints(c);
   if (checkpoints.enabled() && !solver.can_save_state())
@@ -56,7 +56,7 @@ SchemeSummary run_fluid_side(const SchemeContext& c, FluidAdapter& solver) {
   const InterfaceState saved = state;
 
   coupling_clock.start();
-  const std::size_t n = static_cast<std::size_t>(link.handshake(0, scheme->scheme(), resume ? w.step : -1));
+  const std::size_t n = static_cast<std::size_t>(link.handshake(0, scheme->name(), resume ? w.step : -1));
   state = state_from_message(link.receive_step({MessageType::State}, w.step, w.t, 0.0));
   coupling_clock.stop();
   if (resume) {

@@ -1,15 +1,18 @@
-// The implicit (serial sub-iterated) scheme as a strategy of the window
-// engine (PROTOCOL.md §13): both sides checkpoint at the window's start and
-// return to it for each repetition; the fluid side starts from the
-// extrapolated loads, measures convergence and accelerates; the structure
-// side follows the iteration and decision each LOADS carries.
-#include "coupling_strategy.hpp"
+// The implicit (serial sub-iterated) scheme (PROTOCOL.md §13): both sides
+// checkpoint at the window's start and return to it for each repetition; the
+// fluid side starts from the extrapolated loads, measures convergence and
+// accelerates; the structure side follows the iteration and decision each
+// LOADS carries, and (coupling.implicit.load_interpolation "linear" or
+// "blend") gives the structure the loads within the window through its load
+// part (load_interpolation.hpp).
+#include "coupling_scheme.hpp"
 
 #include "convergence_measure.hpp"
 #include "cosim/common/log.hpp"
 #include "cosim/coupler/acceleration.hpp"
 #include "coupling_records.hpp"
 #include "extrapolation.hpp"
+#include "load_interpolation.hpp"
 
 #include <Eigen/Dense>
 
@@ -29,7 +32,7 @@ Eigen::VectorXd to_vector(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
-class ImplicitFluid : public FluidStrategy {
+class ImplicitFluid : public FluidScheme {
  public:
   explicit ImplicitFluid(const ImplicitSettings& settings)
       : settings_(settings),
@@ -37,7 +40,7 @@ class ImplicitFluid : public FluidStrategy {
         extrapolation_(settings.extrapolation_order, settings.extrapolate_from_accepted),
         acceleration_(make_acceleration(settings.acceleration)) {}
 
-  const char* scheme() const override { return "implicit"; }
+  const char* name() const override { return "implicit"; }
   void require(const FluidAdapter& solver) const override { require_checkpoints(solver.can_checkpoint(), "fluid"); }
   void create_records(Recorder& recorder) override { record_ = std::make_unique<IterationRecord>(recorder); }
   void record() override { record_->append(last_iterations_, last_residual_); }
@@ -111,12 +114,10 @@ class ImplicitFluid : public FluidStrategy {
   std::vector<double> accepted_;  // [Pa] the iterate this window accepted (the structure's loads)
 };
 
-class ImplicitStructure : public StructureStrategy {
+class ImplicitStructure : public StructureScheme {
  public:
-  const char* scheme() const override { return "implicit"; }
-  void require(const StructureAdapter& solver) const override {
-    require_checkpoints(solver.can_checkpoint(), "structure");
-  }
+  using StructureScheme::StructureScheme;
+  const char* name() const override { return "implicit"; }
   void create_records(Recorder& recorder) override { record_ = std::make_unique<IterationRecord>(recorder); }
   // CONVERGED: the last STATE stands.
   bool closes_window(const Message& next) const override { return next.decision == "CONVERGED"; }
@@ -152,15 +153,22 @@ class ImplicitStructure : public StructureStrategy {
     values["iterations"] = static_cast<double>(w.iteration + 1);
   }
 
+ protected:
+  void require(const StructureAdapter& solver) const override {
+    require_checkpoints(solver.can_checkpoint(), "structure");
+  }
+
  private:
   std::unique_ptr<IterationRecord> record_;
 };
 
 }  // namespace
 
-std::unique_ptr<FluidStrategy> make_implicit_fluid_strategy(const ImplicitSettings& settings) {
+std::unique_ptr<FluidScheme> make_implicit_fluid_scheme(const ImplicitSettings& settings) {
   return std::make_unique<ImplicitFluid>(settings);
 }
-std::unique_ptr<StructureStrategy> make_implicit_structure_strategy() { return std::make_unique<ImplicitStructure>(); }
+std::unique_ptr<StructureScheme> make_implicit_structure_scheme(const ImplicitSettings& settings) {
+  return std::make_unique<ImplicitStructure>(make_load_interpolation(settings));
+}
 
 }  // namespace cosim

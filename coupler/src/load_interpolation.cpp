@@ -4,11 +4,10 @@
 
 namespace cosim {
 
-LoadInterpolation::LoadInterpolation(const CouplingSettings& settings)
-    : linear_(settings.scheme == "implicit" && settings.implicit.linear_loads),
-      end_weight_(settings.scheme == "implicit" ? settings.implicit.end_load_weight : 1.0) {}
+LoadInterpolation::LoadInterpolation(const ImplicitSettings& settings)
+    : linear_(settings.linear_loads), end_weight_(settings.end_load_weight) {}
 
-void LoadInterpolation::check(const StructureAdapter& solver) const {
+void LoadInterpolation::install(StructureAdapter& solver) const {
   if (linear_ && !solver.can_interpolate_loads())
     throw CouplingError(proto::ErrorCode::SolverFailure,
                         "coupling.implicit.load_interpolation \"linear\": this structure solver can only hold its "
@@ -16,7 +15,6 @@ void LoadInterpolation::check(const StructureAdapter& solver) const {
 }
 
 InterfaceLoads LoadInterpolation::window_loads(InterfaceLoads at_end) {
-  if (!keeps_window_start()) return at_end;
   last_ = at_end.dp;
   if (linear_) {
     at_end.dp_start = start_;
@@ -27,14 +25,16 @@ InterfaceLoads LoadInterpolation::window_loads(InterfaceLoads at_end) {
   return at_end;
 }
 
-void LoadInterpolation::window_closed() {
-  if (keeps_window_start()) start_ = last_;
-}
+void LoadInterpolation::window_closed(const InterfaceState&, const InterfaceState&, double) { start_ = last_; }
 
 void LoadInterpolation::archive(StateArchive& a) {
-  if (!keeps_window_start()) return;
   auto s = a.scope("load_interpolation");
   a.field("window_start_dp_pa", start_);
+}
+
+std::unique_ptr<LoadPart> make_load_interpolation(const ImplicitSettings& settings) {
+  if (!settings.linear_loads && !(settings.end_load_weight < 1.0)) return nullptr;
+  return std::make_unique<LoadInterpolation>(settings);
 }
 
 }  // namespace cosim

@@ -20,30 +20,27 @@
 #include "cosim/coupler/adapters.hpp"
 #include "cosim/coupler/coupling_settings.hpp"
 #include "cosim/coupler/interface_state.hpp"
+#include "load_part.hpp"
 
+#include <memory>
 #include <vector>
 
 namespace cosim {
 
-class LoadInterpolation {
+// "linear" or "blend": the loads at the window's start are part of its loads.
+class LoadInterpolation : public LoadPart {
  public:
-  // Linear only with coupling.scheme "implicit" (explicit loads are at t_n).
-  explicit LoadInterpolation(const CouplingSettings& settings);
-  bool linear() const { return linear_; }
-  bool blended() const { return end_weight_ < 1.0; }
-  // Linear or blended: the loads at the window's start are part of its loads.
-  bool keeps_window_start() const { return linear_ || blended(); }
+  explicit LoadInterpolation(const ImplicitSettings& settings);
   // Throws CouplingError when linear and the structure cannot follow a load linear in time.
-  void check(const StructureAdapter& solver) const;
+  void install(StructureAdapter& solver) const override;
   // The loads of this iterate (the loads at t_n+1), with the window's start
   // loads when linear, blended with them when "blend"; remembers the
   // iterate's own loads as the window's possible last iterate.
-  InterfaceLoads window_loads(InterfaceLoads at_end);
+  InterfaceLoads window_loads(InterfaceLoads at_end) override;
   // The window has converged: its last iterate's loads start the next window.
-  void window_closed();
-  // Restart: the start loads of the next window (linear only: a constant run's
-  // checkpoint is as before).
-  void archive(StateArchive& a);
+  void window_closed(const InterfaceState& start, const InterfaceState& end, double dt) override;
+  // Restart: the start loads of the next window (saved or loaded).
+  void archive(StateArchive& a) override;
 
  private:
   bool linear_;
@@ -51,5 +48,9 @@ class LoadInterpolation {
   std::vector<double> start_;  // loads at the open window's start t_n [Pa]; empty before the first window closes
   std::vector<double> last_;   // loads of the window's last iterate [Pa]
 };
+
+// The implicit scheme's load part: the interpolation for "linear" and
+// "blend", none for "constant" (the iterate's loads held over the window).
+std::unique_ptr<LoadPart> make_load_interpolation(const ImplicitSettings& settings);
 
 }  // namespace cosim

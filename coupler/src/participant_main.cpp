@@ -5,7 +5,7 @@
 #include "cosim/common/interrupt.hpp"
 #include "cosim/common/log.hpp"
 #include "cosim/common/state_archive.hpp"
-#include "cosim/coupler/coupling_scheme.hpp"
+#include "cosim/coupler/coupling_engine.hpp"
 #include "cosim/coupler/coupling_settings.hpp"
 #include "cosim/coupler/restart.hpp"
 #include "cosim/coupler/run_status.hpp"
@@ -137,7 +137,7 @@ int participant_main(int argc, char** argv, const std::string& program, Role rol
     Participant link(options);
     try {
       const auto started = WallClock::Clock::now();
-      report.summary = run_scheme(SchemeContext{link, run, coupling, recorder, progress, &restart}, *solver);
+      report.summary = run_scheme(EngineContext{link, run, coupling, recorder, progress, &restart}, *solver);
       report.wall_total = WallClock::seconds_since(started);
       report.scheme = coupling.scheme;
       report.values = solver->final_values();
@@ -184,7 +184,7 @@ int participant_main(int argc, char** argv, const std::string& program, Role rol
 
 int structure_main(int argc, char** argv, const std::string& program, const StructureFactory& make) {
   return participant_main<StructureAdapter>(argc, argv, program, Role::Structure, make,
-                                            [](const SchemeContext& c, StructureAdapter& solver) {
+                                            [](const EngineContext& c, StructureAdapter& solver) {
                                               solver.start(c.recorder);
                                               return run_structure_side(c, solver);
                                             });
@@ -193,7 +193,7 @@ int structure_main(int argc, char** argv, const std::string& program, const Stru
 int fluid_main(int argc, char** argv, const std::string& program, const FluidFactory& make) {
   return participant_main<FluidAdapter>(
       argc, argv, program, Role::Fluid, make,
-      [](const SchemeContext& c, FluidAdapter& solver) { return run_fluid_side(c, solver); });
+      [](const EngineContext& c, FluidAdapter& solver) { return run_fluid_side(c, solver); });
 }
 
 }  // namespace cosim

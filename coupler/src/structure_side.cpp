@@ -1,12 +1,12 @@
 // The coupling engine of the structure side: one loop over time windows for
-// every scheme (coupling_strategy.hpp). The structure follows the fluid's
+// every scheme (coupling_scheme.hpp). The structure follows the fluid's
 // messages; per LOADS:
 //   close    if the scheme says this message closes the open window, the
-//            window's last state stands (and corrects the next loads);
+//            window's last state stands (and the scheme's load part learns it);
 //   open     a window's first LOADS: check it, record the window's start, and
 //            let the scheme prepare (implicit: checkpoint);
 //   repeat   a later LOADS of the same window (implicit): back to its start;
-//   iterate  advance with the (corrected) loads, send STATE;
+//   iterate  advance with the loads the scheme gives (its load part's), send STATE;
 // and the fluid's BYE ends the run with the last record row and a BYE back.
 //
 // Restart checkpoints (checkpoints.hpp) are written when the message of a due
@@ -14,15 +14,13 @@
 // then on disk, and this side's completes the checkpoint (the manifest). A
 // restarted run loads its part after start() and before the handshake, and
 // sends the state of that window's start as its first STATE.
-#include "cosim/coupler/coupling_scheme.hpp"
+#include "cosim/coupler/coupling_engine.hpp"
 
-#include "added_mass_correction.hpp"
 #include "checkpoints.hpp"
 #include "cosim/coupler/interface_messages.hpp"
 #include "coupling_records.hpp"
-#include "coupling_strategy.hpp"
+#include "coupling_scheme.hpp"
 #include "interface_checks.hpp"
-#include "load_interpolation.hpp"
 #include "wall_clock.hpp"
 
 #include <cmath>
@@ -37,7 +35,7 @@ namespace {
 
 // The answer to the fluid's BYE: the last record row (with the final loads the
 // BYE carries), a flush, and this side's BYE.
-void finish(const SchemeContext& c, StructureAdapter& solver, InterfaceRecord& record, const Message& bye_in,
+void finish(const EngineContext& c, StructureAdapter& solver, InterfaceRecord& record, const Message& bye_in,
             const TimeWindow& w, const InterfaceState& state) {
   const std::size_t n = state.size();
   const std::vector<double>* dp = bye_in.find_array("dp");
@@ -53,19 +51,15 @@ void finish(const SchemeContext& c, StructureAdapter& solver, InterfaceRecord& r
 
 }  // namespace
 
-SchemeSummary run_structure_side(const SchemeContext& c, StructureAdapter& solver) {
+EngineSummary run_structure_side(const EngineContext& c, StructureAdapter& solver) {
   Participant& link = c.link;
-  std::unique_ptr<StructureStrategy> scheme = make_structure_strategy(c.coupling);
-  scheme->require(solver);
-  SchemeSummary summary;
+  EngineSummary summary;
   WallClock coupling_clock(summary.wall_coupling), solver_clock(summary.wall_solver);
   InterfaceState state = solver.initial_state(), trial;
   const std::size_t n = state.size();
   check_state(state, 0, n);
-  AddedMassCorrection correction(c.coupling.added_mass, n);
-  correction.install(solver);
-  LoadInterpolation interpolation(c.coupling);
-  interpolation.check(solver);
+  std::unique_ptr<StructureScheme> scheme = make_structure_scheme(c.coupling, n);
+  scheme->install(solver);
   TimeWindow w;
   w.t = c.run.t_start;
   Checkpoints checkpoints(c);
@@ -79,8 +73,6 @@ SchemeSummary run_structure_side(const SchemeContext& c, StructureAdapter& solve
     a.field("t_s", w.t);
     a.field("iterations", summary.iterations);
     archive_interface_state(a, "state", state);
-    correction.archive(a);
-    interpolation.archive(a);
   };
   StateArchive* resume = c.restart ? c.restart->resume : nullptr;
   if (resume) {
@@ -90,7 +82,7 @@ SchemeSummary run_structure_side(const SchemeContext& c, StructureAdapter& solve
   }
 
   coupling_clock.start();
-  link.handshake(static_cast<long>(n), scheme->scheme(), resume ? w.step : -1);
+  link.handshake(static_cast<long>(n), scheme->name(), resume ? w.step : -1);
   InterfaceRecord record(c.recorder, n);
   scheme->create_records(c.recorder);
   link.send(state_message(w.step, w.t, 0.0, state));
@@ -104,8 +96,7 @@ SchemeSummary run_structure_side(const SchemeContext& c, StructureAdapter& solve
 
     // Close the window: its last STATE stands.
     if (w.open && scheme->closes_window(m)) {
-      correction.window_closed(state, trial, w.dt);
-      interpolation.window_closed();
+      scheme->window_closed(state, trial, w.dt);
       state = trial;
       const long iterations = w.iteration + 1;
       summary.iterations += iterations;
@@ -145,7 +136,7 @@ SchemeSummary run_structure_side(const SchemeContext& c, StructureAdapter& solve
 
     // Iterate.
     solver_clock.start();
-    trial = solver.advance(interpolation.window_loads(correction.corrected(loads_from_message(m).dp)), w.t, w.dt);
+    trial = solver.advance(scheme->window_loads(loads_from_message(m)), w.t, w.dt);
     solver_clock.stop();
     check_state(trial, w.step + 1, n);
     Message reply = state_message(w.step + 1, w.t + w.dt, w.dt, trial);

@@ -7,6 +7,7 @@
 // the monolithic a = F / (m + M) at once for M^ = M, and an error that falls by
 // (M^ - M) / (m + M^) each step for M^ > M.
 #include "added_mass_correction.hpp"
+#include "coupling_scheme.hpp"
 
 #include <gtest/gtest.h>
 
@@ -41,7 +42,7 @@ std::vector<double> accelerations(double m, double M, double M_hat, double F, in
   std::vector<double> out;
   for (int k = 0; k < steps; ++k) {
     std::vector<double> dp(5, -(M / area) * a_before);  // the fluid's lagged answer
-    InterfaceLoads loads = correction.corrected(dp);
+    InterfaceLoads loads = correction.window_loads(InterfaceLoads{dp});
     const double a = (F + area * loads.dp[2]) / (m + M_hat);
     InterfaceState next = flat(5, state.v[0] + a * dt);
     correction.window_closed(state, next, dt);
@@ -84,12 +85,28 @@ TEST(AddedMassCorrection, CorrectedLoadsAreDpPlusMuA) {
   settings.enabled = true;
   settings.mass_per_area = 1.8;
   AddedMassCorrection correction(settings, 4);
-  EXPECT_EQ(correction.corrected({1.0, 2.0, 3.0, 4.0}).dp, (std::vector<double>{1.0, 2.0, 3.0, 4.0}));  // a = 0
-  correction.window_closed(flat(4, 0.0), flat(4, -0.5), 0.1);                                           // a = -5
-  for (double dp : correction.corrected({10.0, 10.0, 10.0, 10.0}).dp) EXPECT_NEAR(dp, 10.0 - 9.0, 1e-12);
-  AddedMassCorrection off(AddedMassSettings{}, 4);
-  off.window_closed(flat(4, 0.0), flat(4, -0.5), 0.1);
-  EXPECT_EQ(off.corrected({1.0, 2.0, 3.0, 4.0}).dp, (std::vector<double>{1.0, 2.0, 3.0, 4.0}));
+  EXPECT_EQ(correction.window_loads({{1.0, 2.0, 3.0, 4.0}}).dp, (std::vector<double>{1.0, 2.0, 3.0, 4.0}));  // a = 0
+  correction.window_closed(flat(4, 0.0), flat(4, -0.5), 0.1);                                                // a = -5
+  for (double dp : correction.window_loads({{10.0, 10.0, 10.0, 10.0}}).dp) EXPECT_NEAR(dp, 10.0 - 9.0, 1e-12);
+}
+
+// Without coupling.added_mass the explicit scheme has no load part: the
+// structure gets the fluid's loads as they are, whatever the interface did.
+TEST(AddedMassCorrection, ExplicitSchemeWithoutItHandsOnTheLoads) {
+  EXPECT_EQ(make_added_mass_correction(AddedMassSettings{}, 4), nullptr);
+  std::unique_ptr<StructureScheme> scheme = make_explicit_structure_scheme(AddedMassSettings{}, 4);
+  scheme->window_closed(flat(4, 0.0), flat(4, -0.5), 0.1);
+  EXPECT_EQ(scheme->window_loads({{1.0, 2.0, 3.0, 4.0}}).dp, (std::vector<double>{1.0, 2.0, 3.0, 4.0}));
+}
+
+// With it, the scheme's loads are the correction's: dp + mu a of the last closed window.
+TEST(AddedMassCorrection, ExplicitSchemeWithItCorrectsTheLoads) {
+  AddedMassSettings settings;
+  settings.enabled = true;
+  settings.mass_per_area = 1.8;
+  std::unique_ptr<StructureScheme> scheme = make_explicit_structure_scheme(settings, 4);
+  scheme->window_closed(flat(4, 0.0), flat(4, -0.5), 0.1);  // a = -5
+  for (double dp : scheme->window_loads({{10.0, 10.0, 10.0, 10.0}}).dp) EXPECT_NEAR(dp, 10.0 - 9.0, 1e-12);
 }
 
 TEST(AddedMassCorrection, ExactEstimateGivesTheMonolithicAcceleration) {

@@ -1,6 +1,6 @@
 // Participant over a real ipc socket, both sides in one process (two threads):
 // handshake, refusals, timeouts, peer loss, step checks.
-#include "cosim/coupler/coupling_scheme.hpp"
+#include "cosim/coupler/coupling_engine.hpp"
 #include "cosim/coupler/participant.hpp"
 #include "test_support.hpp"
 

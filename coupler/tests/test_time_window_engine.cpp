@@ -16,7 +16,7 @@
 // loads (w dp_n+1 + (1 - w) dp_n held) are second order at w = 1/2, first
 // order at w > 1/2 with 2w - 1 times the held loads' error, and stable on the
 // added mass at any r.
-#include "cosim/coupler/coupling_scheme.hpp"
+#include "cosim/coupler/coupling_engine.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -118,7 +118,7 @@ ParticipantOptions options(Role role, const std::string& endpoint) {
 }
 
 struct Coupled {
-  SchemeSummary fluid, structure;
+  EngineSummary fluid, structure;
   std::vector<double> y, dt;
 };
 
@@ -137,11 +137,11 @@ Coupled couple(const CouplingSettings& coupling, const RunSettings& run, bool ex
       Recorder recorder(dir + "/structure.h5", 100);
       ProgressReporter progress("structure", run.t_end);
       RigidPlate plate(exact_plate);
-      return run_structure_side(SchemeContext{link, run, coupling, recorder, progress}, plate);
+      return run_structure_side(EngineContext{link, run, coupling, recorder, progress}, plate);
     });
     Recorder recorder(dir + "/fluid.h5", 100);
     ProgressReporter progress("fluid", run.t_end);
-    result.fluid = run_fluid_side(SchemeContext{fluid_link, run, coupling, recorder, progress}, fluid);
+    result.fluid = run_fluid_side(EngineContext{fluid_link, run, coupling, recorder, progress}, fluid);
     result.structure = structure_side.get();
   }
   std::filesystem::remove_all(dir);

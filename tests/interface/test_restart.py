@@ -195,7 +195,7 @@ class RestartC9Bdf2(RestartC9):
 
 
 class RestartC9LinearLoads(RestartC9):
-    """The same with the loads linear in time over each window: the next window's start loads (the engine's
+    """The same with the loads linear in time over each window: the next window's start loads (the scheme's
     load_interpolation/) are part of the checkpoint. At CFL 2, where the case runs stably with them."""
 
     SETS = RestartC9.SETS + ["--set", "coupling.implicit.load_interpolation=linear", "--set", "fluid.cfl=2"]

@@ -7,7 +7,7 @@
 #pragma once
 
 #include "cosim/coupler/adapters.hpp"
-#include "cosim/coupler/coupling_scheme.hpp"
+#include "cosim/coupler/coupling_engine.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -27,7 +27,7 @@ struct RunStatus {
   bool caused_by_peer = false;
   // outcome "done": the run.
   std::string scheme;  // coupling.scheme
-  SchemeSummary summary;
+  EngineSummary summary;
   double wall_total = 0.0;  // [s] from the handshake to the end of the engine
   ProgressValues values;    // the adapter's final_values()
 

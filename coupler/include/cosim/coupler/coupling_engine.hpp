@@ -22,10 +22,11 @@
 //   /interface/payload_velocity [m/s], /interface/payload_force [N].
 //
 // The parts, one file each in coupler/src/: fluid_side.cpp and
-// structure_side.cpp (the loops), coupling_strategy.hpp with
-// explicit_scheme.cpp and implicit_scheme.cpp (the schemes),
-// convergence_measure, extrapolation, acceleration/, added_mass_correction,
-// time_window, coupling_records; the messages in interface_messages.hpp.
+// structure_side.cpp (the loops), coupling_scheme.hpp with
+// explicit_scheme.cpp and implicit_scheme.cpp (the schemes, each of its
+// parts: convergence_measure, extrapolation, acceleration/, and the load
+// parts added_mass_correction and load_interpolation), time_window,
+// coupling_records; the messages in interface_messages.hpp.
 #pragma once
 
 #include "cosim/common/recorder.hpp"
@@ -40,7 +41,7 @@
 
 namespace cosim {
 
-struct SchemeSummary {
+struct EngineSummary {
   long steps = 0;
   long iterations = 0;  // coupling iterations in all steps (explicit: one a step)
   double t_end = 0.0;
@@ -56,7 +57,7 @@ struct RestartPlan {
   StateArchive* resume = nullptr;  // this side's part of the checkpoint, when restarting
 };
 
-struct SchemeContext {
+struct EngineContext {
   Participant& link;
   const RunSettings& run;
   const CouplingSettings& coupling;
@@ -66,7 +67,7 @@ struct SchemeContext {
 };
 
 // The engine of each side, from the handshake to the BYE.
-SchemeSummary run_structure_side(const SchemeContext& c, StructureAdapter& solver);
-SchemeSummary run_fluid_side(const SchemeContext& c, FluidAdapter& solver);
+EngineSummary run_structure_side(const EngineContext& c, StructureAdapter& solver);
+EngineSummary run_fluid_side(const EngineContext& c, FluidAdapter& solver);
 
 }  // namespace cosim
