@@ -14,11 +14,12 @@ add_library(cosim_flow
   src/pressure_solver.cpp
   src/nonorthogonal_pressure.cpp
   src/divergence_guard.cpp
+  src/turbulence_transport.cpp
   src/ale_solver.cpp)
 # StructuredGrid (a header-only struct) is the one type shared with the grid library.
 target_include_directories(cosim_flow PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                              ${PROJECT_SOURCE_DIR}/fluid/grid/include)
-target_link_libraries(cosim_flow PUBLIC cosim_common Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
+target_link_libraries(cosim_flow PUBLIC cosim_common cosim_fluid_physics Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
 # The kernels' threads are fluid.threads (cosim/common/threads.hpp); Eigen's own stay off.
 target_compile_definitions(cosim_flow PRIVATE EIGEN_DONT_PARALLELIZE)
 

@@ -27,6 +27,7 @@ AleFlowSolver::AleFlowSolver(const StructuredGrid& grid, Geometry geometry, cons
   state_.u.assign(nc, 0), state_.v.assign(nc, 0), state_.p.assign(nc, 0), state_.q.assign(nc, 0),
       state_.gpx.assign(nc, 0), state_.gpy.assign(nc, 0);
   state_.flux.assign(state_.mesh.faces(), 0), state_.grid_flux.assign(state_.mesh.faces(), 0);
+  turbulence_ = SaTransport(props.turbulence);
 }
 
 void AleFlowSolver::initialise(const std::vector<double>& u, const std::vector<double>& v, double t0) {
@@ -48,6 +49,12 @@ void AleFlowSolver::initialise(const std::vector<double>& u, const std::vector<d
   StepReport r;
   std::vector<double> q(state_.mesh.cells(), 0.0);
   project(0.0, q, r);
+  if (props_.turbulence.active()) {  // the free stream's nu~ everywhere (docs/fluid.md, "Turbulence")
+    state_.nu_tilde.assign(state_.mesh.cells(), turbulence_.freestream(props_.kinematic_viscosity));
+    turbulence_.update_distance(state_.grid, state_.mesh, state_.bc);
+    turbulence_.effective_viscosity(state_.mesh, state_.bc, props_.kinematic_viscosity, state_.nu_tilde, nu_faces_,
+                                    nu_cells_);
+  }
 }
 
 void AleFlowSolver::set_pressure(const std::vector<double>& p) {
@@ -162,6 +169,13 @@ StepReport AleFlowSolver::advance(double dt) {
   } else {
     std::fill(state_.grid_flux.begin(), state_.grid_flux.end(), 0.0);
   }
+  if (props_.turbulence.active()) {
+    // nu~ takes a backward-Euler step: this step's swept volumes, before BDF2 combines them.
+    swept_rate_ = state_.grid_flux;
+    turbulence_.update_distance(state_.grid, state_.mesh, state_.bc);
+    turbulence_.effective_viscosity(state_.mesh, state_.bc, props_.kinematic_viscosity, state_.nu_tilde, nu_faces_,
+                                    nu_cells_);
+  }
   if (bdf2) step_grid_flux(w, level.swept, state_.previous.swept, dt, state_.grid_flux);
   const FvMesh& m = state_.mesh;
   // Relative flux: the last projection's fluid flux (BDF2: extrapolated to t^{n+1}) minus the grid's.
@@ -211,7 +225,27 @@ StepReport AleFlowSolver::advance(double dt) {
   state_.t += dt;
   ++state_.step;
   check_divergence(m, state_.u, state_.v, state_.p, props_.max_speed, state_.step, state_.t);
+  if (props_.turbulence.active()) turbulence_step(dt, report);
   return report;
+}
+
+void AleFlowSolver::turbulence_step(double dt, StepReport& report) {
+  const FvMesh& m = state_.mesh;
+  std::vector<double>& rel = turbulence_flux_;
+  rel.resize(m.faces());
+  for (int f = 0; f < m.faces(); ++f) rel[f] = state_.flux[f] - swept_rate_[f];
+  const TurbulenceReport t = turbulence_.advance(m, state_.bc, props_.kinematic_viscosity, dt, v_old_, rel, state_.u,
+                                                 state_.v, state_.nu_tilde, state_.step, state_.t);
+  report.turbulence_sweeps = t.sweeps;
+  report.max_eddy_viscosity_ratio = t.max_eddy_viscosity_ratio;
+}
+
+std::vector<double> AleFlowSolver::eddy_viscosity() const {
+  std::vector<double> nu_t(state_.nu_tilde.size());
+  const physics::SpalartAllmaras closure;
+  for (std::size_t c = 0; c < nu_t.size(); ++c)
+    nu_t[c] = closure.eddy_viscosity(state_.nu_tilde[c], props_.kinematic_viscosity);
+  return nu_t;
 }
 
 // Heun (SSP-RK2) stages on V u: the GCL holds at each stage because the
@@ -221,7 +255,7 @@ void AleFlowSolver::heun_predictor(double dt, const std::vector<double>& rel, co
   const FvMesh& m = state_.mesh;
   const int nc = m.cells();
   const std::vector<double>& v_old = v_old_;
-  const double nu = props_.kinematic_viscosity;
+  const Viscosity nu = viscosity();
   momentum_rate(m, state_.bc, nu, rel, state_.u, state_.v, work_, ru1_, rv1_);
   u1_.resize(nc), v1_.resize(nc);
   for (int c = 0; c < nc; ++c) {
@@ -241,7 +275,7 @@ void AleFlowSolver::implicit_predictor(double dt, const std::vector<double>& rel
                                        const std::vector<double>& fv, StepReport& report) {
   const FvMesh& m = state_.mesh;
   const int nc = m.cells();
-  const double nu = props_.kinematic_viscosity;
+  const Viscosity nu = viscosity();
   momentum_rate(m, state_.bc, nu, rel, state_.u, state_.v, work_, ru1_, rv1_);
   for (int c = 0; c < nc; ++c) {
     ru1_[c] = (v_old_[c] - m.volume[c]) * state_.u[c] + dt * (ru1_[c] + fu[c]);
@@ -256,10 +290,10 @@ void AleFlowSolver::implicit_predictor(double dt, const std::vector<double>& rel
 double AleFlowSolver::stable_dt(double cfl, double extra_speed) const {
   const FvMesh& m = state_.mesh;
   std::vector<double> rate(m.cells(), 0.0);
-  const double nu = props_.kinematic_viscosity;
+  const Viscosity nu = viscosity();
   for (int f = 0; f < m.faces(); ++f) {
-    double r =
-        0.5 * (std::abs(state_.flux[f] - state_.grid_flux[f]) + extra_speed * m.area[f]) + nu * m.normal_coeff[f];
+    double r = 0.5 * (std::abs(state_.flux[f] - state_.grid_flux[f]) + extra_speed * m.area[f]) +
+               nu.at_face(f) * m.normal_coeff[f];
     if (m.minus[f] >= 0) rate[m.minus[f]] += r;
     if (m.plus[f] >= 0) rate[m.plus[f]] += r;
   }

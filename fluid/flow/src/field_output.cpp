@@ -30,6 +30,9 @@ void FieldWriter::write(const AleFlowSolver& s, double t) {
   recorder_.write_matrix(group + "/u", "m/s", s.vertex_field(s.u()), rows, cols, "radial velocity (lab frame)");
   recorder_.write_matrix(group + "/v", "m/s", s.vertex_field(s.v()), rows, cols, "axial velocity (lab frame)");
   recorder_.write_matrix(group + "/p", "Pa", s.vertex_field(s.p()), rows, cols, "pressure relative to the far field");
+  if (!s.nu_tilde().empty())
+    recorder_.write_matrix(group + "/eddy_viscosity", "m^2/s", s.vertex_field(s.eddy_viscosity()), rows, cols,
+                           "Spalart-Allmaras eddy viscosity nu_t");
   recorder_.write_attribute(group, "time", t);
   times_.push_back(t);
   recorder_.flush();
@@ -61,7 +64,8 @@ void FieldWriter::write_xdmf(int ni, int nj) const {
       << "    <Geometry GeometryType=\"X_Y\">";
     item("x"), item("y");
     x << "</Geometry>\n";
-    for (const char* a : {"u", "v", "p"}) {
+    for (const char* a : {"u", "v", "p", "eddy_viscosity"}) {
+      if (!recorder_.exists(group + "/" + a)) continue;  // eddy_viscosity: turbulent runs only
       x << "    <Attribute Name=\"" << a << "\" AttributeType=\"Scalar\" Center=\"Node\">";
       item(a);
       x << "</Attribute>\n";

@@ -83,6 +83,12 @@ class AleFluidAdapter : public FluidAdapter {
     ids_.cfl_dt = r.series("/fluid/stable_dt", "s", 0, "CFL-limited step the fluid proposed");
     if (s_.flow.predictor == Predictor::Implicit)
       ids_.sweeps = r.series("/fluid/momentum_sweeps", "1", 0, "Gauss-Seidel sweeps of the implicit predictor");
+    if (s_.flow.turbulence.active()) {
+      ids_.turbulence_sweeps =
+          r.series("/fluid/turbulence_sweeps", "1", 0, "line Gauss-Seidel sweeps of the Spalart-Allmaras step");
+      ids_.eddy_ratio =
+          r.series("/fluid/max_eddy_viscosity_ratio", "1", 0, "largest eddy viscosity over the molecular, nu_t / nu");
+    }
     if (s_.porosity.porous()) {
       ids_.through = r.series("/surface/cfd_through_flow_velocity", "m/s", m - 1,
                               "air velocity through the fabric relative to it at the CFD surface faces (midline "
@@ -183,6 +189,10 @@ class AleFluidAdapter : public FluidAdapter {
     r.append(ids_.iters, state_.report.pressure_iterations), r.append(ids_.resid, state_.report.pressure_residual);
     r.append(ids_.div, state_.report.max_divergence), r.append(ids_.cfl_dt, state_.last_dt);
     if (s_.flow.predictor == Predictor::Implicit) r.append(ids_.sweeps, state_.report.momentum_sweeps);
+    if (s_.flow.turbulence.active()) {
+      r.append(ids_.turbulence_sweeps, state_.report.turbulence_sweeps);
+      r.append(ids_.eddy_ratio, state_.report.max_eddy_viscosity_ratio);
+    }
     if (s_.porosity.porous()) {
       const PorousBaffle::State& b = solver_->porous_state();
       r.append(ids_.through, b.velocity), r.append(ids_.flow_rate, wedge() * PorousBaffle::total_flow(b));
@@ -263,7 +273,7 @@ class AleFluidAdapter : public FluidAdapter {
   struct Ids {
     Recorder::SeriesId dp, upper, lower, cfd_upper, cfd_lower, drag, pdrag, vdrag, cd, power, energy, iters, resid, div,
         cfl_dt, sweeps;
-    Recorder::SeriesId through, flow_rate;
+    Recorder::SeriesId through, flow_rate, turbulence_sweeps, eddy_ratio;
   };
 
   FluidSettings s_;

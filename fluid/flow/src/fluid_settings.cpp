@@ -50,6 +50,12 @@ FluidSettings parse_fluid_settings(const Config& c, ParticipantAir& air) {
       c.string_or("time_scheme", "euler", {"euler", "bdf2"}) == "bdf2" ? TimeScheme::Bdf2 : TimeScheme::Euler;
   if (s.flow.time_scheme == TimeScheme::Bdf2 && !implicit)
     throw c.error("time_scheme", "\"bdf2\" needs \"predictor\": \"implicit\" (BDF2 is implicit in the momentum)");
+  // docs/fluid.md, "Turbulence": laminar, or the Spalart–Allmaras model of the separated wake.
+  s.flow.turbulence.model = c.string_or("turbulence", "none", {"none", "spalart_allmaras"}) == "spalart_allmaras"
+                                ? TurbulenceModel::SpalartAllmaras
+                                : TurbulenceModel::None;
+  s.flow.turbulence.freestream_ratio =
+      c.real_or("turbulence_freestream_ratio", defaults.flow.turbulence.freestream_ratio, {0.0, 1e4, false, true});
   s.dt_max_s = c.real_or("dt_max_s", defaults.dt_max_s, Bounds::positive());
   if (c.has("reference_area_m2")) s.reference_area_m2 = c.real("reference_area_m2", Bounds::positive());
   s.reference_speed_m_per_s =

@@ -60,7 +60,7 @@ void AleFlowSolver::bdf2_predictor(double dt, const TimeWeights& w, const std::v
                                    const std::vector<double>& fu, const std::vector<double>& fv, StepReport& report) {
   const FvMesh& m = state_.mesh;
   const int nc = m.cells();
-  const double nu = props_.kinematic_viscosity;
+  const Viscosity nu = viscosity();
   extrapolate(w, state_.u, state_.previous.u, ue_);
   extrapolate(w, state_.v, state_.previous.v, ve_);
   implicit_.assemble(m, nu, dt / w.a0, rel);

@@ -26,6 +26,7 @@
 #include "cosim/flow/porous_wall.hpp"
 #include "cosim/flow/pressure_solver.hpp"
 #include "cosim/flow/time_scheme.hpp"
+#include "cosim/flow/turbulence_transport.hpp"
 
 #include <functional>
 #include <vector>
@@ -47,20 +48,24 @@ struct FlowProperties {
   int implicit_max_sweeps = 200;
   int implicit_max_corrections = 20;           // BDF2: at most this many deferred-correction passes per step
   TimeScheme time_scheme = TimeScheme::Euler;  // Bdf2 needs Predictor::Implicit
+  TurbulenceSettings turbulence;               // none (laminar) or Spalart–Allmaras (turbulence_transport.hpp)
   bool nonorthogonal_pressure = false;  // the face gradient's non-orthogonal part implicit (nonorthogonal_pressure.hpp)
 };
 
 struct StepReport {
   int pressure_iterations = 0;
   double pressure_residual = 0.0;
-  double max_divergence = 0.0;  // max |sum_f F_f| / V after the projection [1/s]
-  int momentum_sweeps = 0;      // implicit predictor: Gauss–Seidel sweeps (0 for Heun)
+  double max_divergence = 0.0;            // max |sum_f F_f| / V after the projection [1/s]
+  int momentum_sweeps = 0;                // implicit predictor: Gauss–Seidel sweeps (0 for Heun)
+  int turbulence_sweeps = 0;              // line sweeps of the nu~ step (0 when laminar)
+  double max_eddy_viscosity_ratio = 0.0;  // max nu_t / nu over the cells after the step
 };
 
 template <class Field>
 void visit_state(StepReport& r, Field&& field) {
   field("pressure_iterations", r.pressure_iterations), field("pressure_residual", r.pressure_residual);
   field("max_divergence", r.max_divergence), field("momentum_sweeps", r.momentum_sweeps);
+  field("turbulence_sweeps", r.turbulence_sweeps), field("max_eddy_viscosity_ratio", r.max_eddy_viscosity_ratio);
 }
 
 struct WallForce {
@@ -84,8 +89,9 @@ struct FlowState {
   std::vector<double> gpx, gpy;         // cell gradient of p, lagged for the boundary extrapolation [Pa/m]
   double t = 0.0;                       // [s]
   long step = 0;
-  PorousBaffle::State porous;  // the last through-flow: the next step's linearisation
-  PreviousTimeLevel previous;  // BDF2: the level n-1 (empty with Euler)
+  PorousBaffle::State porous;    // the last through-flow: the next step's linearisation
+  PreviousTimeLevel previous;    // BDF2: the level n-1 (empty with Euler)
+  std::vector<double> nu_tilde;  // Spalart–Allmaras working variable by cell [m^2/s]; empty when laminar
 };
 
 template <class Field>
@@ -93,7 +99,7 @@ void visit_state(FlowState& s, Field&& field) {
   field("grid", s.grid), field("next", s.next), field("moved", s.moved), field("mesh", s.mesh), field("bc", s.bc);
   field("u", s.u), field("v", s.v), field("p", s.p), field("flux", s.flux), field("grid_flux", s.grid_flux);
   field("q", s.q), field("gpx", s.gpx), field("gpy", s.gpy), field("t_s", s.t), field("step", s.step);
-  field("porous", s.porous), field("bdf2_previous_level", s.previous);
+  field("porous", s.porous), field("bdf2_previous_level", s.previous), field("nu_tilde", s.nu_tilde);
 }
 
 class AleFlowSolver {
@@ -150,6 +156,11 @@ class AleFlowSolver {
   const std::vector<double>& flux() const { return state_.flux; }
   const std::vector<double>& grid_flux() const { return state_.grid_flux; }
   const PorousBaffle::State& porous_state() const { return state_.porous; }
+  // The Spalart–Allmaras variable and the eddy viscosity nu_t by cell [m^2/s]
+  // (empty when laminar), and the cells' distance to the walls [m].
+  const std::vector<double>& nu_tilde() const { return state_.nu_tilde; }
+  std::vector<double> eddy_viscosity() const;
+  const std::vector<double>& wall_distance() const { return turbulence_.distance(); }
   const FlowProperties& properties() const { return props_; }
   // Pressure at the faces of a boundary side, extrapolated linearly from the cells [Pa].
   std::vector<double> boundary_pressure(Side side) const;
@@ -180,6 +191,16 @@ class AleFlowSolver {
   PressureSolver pressure_solver_;
   bool operator_current_ = false;
   FlowState state_;
+  SaTransport turbulence_;
+  std::vector<double> nu_faces_, nu_cells_;  // nu + nu_t of this step (turbulent runs)
+  std::vector<double> swept_rate_;           // this step's swept volumes / dt (the nu~ step's grid flux)
+  std::vector<double> turbulence_flux_;      // the nu~ step's relative flux F - swept_rate
+  // The viscosity the momentum sees this step: molecular, or nu + nu_t.
+  Viscosity viscosity() const {
+    if (!props_.turbulence.active()) return Viscosity(props_.kinematic_viscosity);
+    return Viscosity(props_.kinematic_viscosity, nu_faces_, nu_cells_);
+  }
+  void turbulence_step(double dt, StepReport& report);
   // Work arrays.
   MomentumWorkspace work_;
   ImplicitMomentum implicit_;
