@@ -35,7 +35,8 @@ if(COSIM_BUILD_TESTS)
     tests/test_womersley.cpp
     tests/test_porous_wall.cpp
     tests/test_threads.cpp
-    tests/test_viscosity.cpp)
+    tests/test_viscosity.cpp
+    tests/test_turbulence_transport.cpp)
   target_link_libraries(flow_tests PRIVATE cosim_flow cosim_grid GTest::gtest_main)
   gtest_discover_tests(flow_tests DISCOVERY_TIMEOUT 60)
 endif()

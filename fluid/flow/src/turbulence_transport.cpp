@@ -121,30 +121,48 @@ void SaTransport::assemble(const FvMesh& m, const Boundaries& bc, double nu, dou
   }
 }
 
+void SaTransport::factor_lines(const FvMesh& m) {
+  // Per cell (lines of constant i are contiguous, c = i nj + j): the couplings
+  // to its eta neighbours (the line's tridiagonal rows, factored once) and to
+  // its xi neighbours (taken at their latest values in each sweep).
+  const int ni = m.ni, nj = m.nj, nc = m.cells();
+  below_.assign(nc, 0.0), above_.assign(nc, 0.0), before_.assign(nc, 0.0), after_.assign(nc, 0.0);
+  inv_pivot_.resize(nc), l_over_pivot_.resize(nc), g_.resize(nc);
+  for (int i = 0; i < ni; ++i)
+    for (int j = 0; j < nj; ++j) {
+      const int c = m.cell(i, j);
+      if (j > 0) below_[c] = weight_in_row(m, to_minus_, to_plus_, m.eta_face(i, j), c);
+      if (j < nj - 1) above_[c] = weight_in_row(m, to_minus_, to_plus_, m.eta_face(i, j + 1), c);
+      if (i > 0) before_[c] = weight_in_row(m, to_minus_, to_plus_, m.xi_face(i, j), c);
+      if (i < ni - 1) after_[c] = weight_in_row(m, to_minus_, to_plus_, m.xi_face(i + 1, j), c);
+    }
+  for (int i = 0; i < ni; ++i) {
+    const int o = i * nj;
+    factor_ratio(nj, below_.data() + o, diag_.data() + o, above_.data() + o, inv_pivot_.data() + o,
+                 l_over_pivot_.data() + o, g_.data() + o);
+  }
+}
+
 int SaTransport::solve(const FvMesh& m, std::vector<double>& x) {
   const int ni = m.ni, nj = m.nj;
-  l_.resize(nj), d_.resize(nj), u_.resize(nj), s_.resize(nj), g_.resize(nj), y_.resize(nj);
+  y_.resize(nj);
+  // Line i solved with its neighbours' latest values; returns the largest change.
   auto relax_line = [&](int i) {
+    const int o = i * nj;
+    double y_before = 0.0;
     for (int j = 0; j < nj; ++j) {
-      const int c = m.cell(i, j);
+      const int c = o + j;
       double s = rhs_[c];
-      if (i > 0) s += weight_in_row(m, to_minus_, to_plus_, m.xi_face(i, j), c) * x[m.cell(i - 1, j)];
-      if (i < ni - 1) s += weight_in_row(m, to_minus_, to_plus_, m.xi_face(i + 1, j), c) * x[m.cell(i + 1, j)];
-      l_[j] = j > 0 ? weight_in_row(m, to_minus_, to_plus_, m.eta_face(i, j), c) : 0.0;
-      u_[j] = j < nj - 1 ? weight_in_row(m, to_minus_, to_plus_, m.eta_face(i, j + 1), c) : 0.0;
-      d_[j] = diag_[c], s_[j] = s;
+      if (i > 0) s += before_[c] * x[c - nj];
+      if (i < ni - 1) s += after_[c] * x[c + nj];
+      y_[j] = y_before = factored_forward(s, inv_pivot_[c], l_over_pivot_[c], y_before);
     }
-    double g_before = 0.0, y_before = 0.0;
-    for (int j = 0; j < nj; ++j) {
-      ratio_row(l_[j], d_[j], u_[j], s_[j], g_before, y_before, g_[j], y_[j]);
-      g_before = g_[j], y_before = y_[j];
-    }
-    double change = 0.0, after = 0.0;
+    double change = 0.0, x_after = 0.0;
     for (int j = nj - 1; j >= 0; --j) {
-      const int c = m.cell(i, j);
-      const double value = ratio_back(y_[j], g_[j], after);
+      const int c = o + j;
+      const double value = ratio_back(y_[j], g_[c], x_after);
       change = std::max(change, std::abs(value - x[c]));
-      x[c] = after = value;
+      x[c] = x_after = value;
     }
     return change;
   };
@@ -165,6 +183,7 @@ TurbulenceReport SaTransport::advance(const FvMesh& m, const Boundaries& bc, dou
                                       const std::vector<double>& u, const std::vector<double>& v,
                                       std::vector<double>& nu_tilde, long step, double t) {
   assemble(m, bc, nu, dt, volume_before, rel, u, v, nu_tilde);
+  factor_lines(m);
   TurbulenceReport report;
   report.sweeps = solve(m, nu_tilde);
   for (int c = 0; c < m.cells(); ++c) {

@@ -27,28 +27,20 @@ double SheetDistance::operator()(double r, double y) const {
 }
 
 void SheetDistance::distances(const double* r, const double* y, std::size_t n, double* d) const {
-  const std::size_t m = ar_.size();
-  for (std::size_t p = 0; p < n; ++p) {
-    // Four lanes of the minimum, so that the segment loop vectorises without
-    // reassociating a single chain of comparisons.
-    double lane[4] = {1e300, 1e300, 1e300, 1e300};
-    std::size_t k = 0;
-    for (; k + 4 <= m; k += 4)
-      for (int l = 0; l < 4; ++l) {
-        const std::size_t s = k + l;
-        const double pr = r[p] - ar_[s], py = y[p] - ay_[s];
-        const double t = std::clamp((pr * dr_[s] + py * dy_[s]) * inv_length2_[s], 0.0, 1.0);
-        const double er = pr - t * dr_[s], ey = py - t * dy_[s];
-        lane[l] = std::min(lane[l], er * er + ey * ey);
-      }
-    for (; k < m; ++k) {
-      const double pr = r[p] - ar_[k], py = y[p] - ay_[k];
-      const double t = std::clamp((pr * dr_[k] + py * dy_[k]) * inv_length2_[k], 0.0, 1.0);
-      const double er = pr - t * dr_[k], ey = py - t * dy_[k];
-      lane[0] = std::min(lane[0], er * er + ey * ey);
+  // Segments outside, points inside: the point loop is element-wise (a
+  // running minimum per point, no reduction), so it vectorises as it stands.
+  std::fill(d, d + n, 1e300);
+  for (std::size_t k = 0; k < ar_.size(); ++k) {
+    const double ar = ar_[k], ay = ay_[k], dr = dr_[k], dy = dy_[k], w = inv_length2_[k];
+    for (std::size_t p = 0; p < n; ++p) {
+      const double pr = r[p] - ar, py = y[p] - ay;
+      double t = (pr * dr + py * dy) * w;
+      t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+      const double er = pr - t * dr, ey = py - t * dy, e2 = er * er + ey * ey;
+      d[p] = e2 < d[p] ? e2 : d[p];
     }
-    d[p] = std::sqrt(std::min(std::min(lane[0], lane[1]), std::min(lane[2], lane[3])));
   }
+  for (std::size_t p = 0; p < n; ++p) d[p] = std::sqrt(d[p]);
 }
 
 }  // namespace cosim::physics

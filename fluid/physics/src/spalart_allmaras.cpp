@@ -13,10 +13,18 @@ double SpalartAllmaras::f_v1(double chi) const {
 
 double SpalartAllmaras::f_v2(double chi) const { return 1.0 - chi / (1.0 + chi * f_v1(chi)); }
 
+namespace {
+double sixth_power(double x) {
+  const double x3 = x * x * x;
+  return x3 * x3;
+}
+}  // namespace
+
 double SpalartAllmaras::f_w(double r) const {
-  const double g = r + c_.c_w2 * (std::pow(r, 6) - r);
-  const double cw36 = std::pow(c_.c_w3, 6);
-  return g * std::pow((1.0 + cw36) / (std::pow(g, 6) + cw36), 1.0 / 6.0);
+  const double g = r + c_.c_w2 * (sixth_power(r) - r);
+  const double cw36 = sixth_power(c_.c_w3);
+  // The sixth root as the square root of the cube root.
+  return g * std::sqrt(std::cbrt((1.0 + cw36) / (sixth_power(g) + cw36)));
 }
 
 double SpalartAllmaras::eddy_viscosity(double nu_tilde, double nu) const { return nu_tilde * f_v1(nu_tilde / nu); }

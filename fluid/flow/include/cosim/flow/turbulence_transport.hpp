@@ -75,6 +75,7 @@ class SaTransport {
   void assemble(const FvMesh& m, const Boundaries& bc, double nu, double dt, const std::vector<double>& volume_before,
                 const std::vector<double>& relative_flux, const std::vector<double>& u, const std::vector<double>& v,
                 const std::vector<double>& nu_tilde);
+  void factor_lines(const FvMesh& m);
   int solve(const FvMesh& m, std::vector<double>& nu_tilde);
 
   TurbulenceSettings settings_;
@@ -82,8 +83,11 @@ class SaTransport {
   std::vector<double> distance_;
   // The step's rows: diag_ nu~_c - sum to_*_ nu~_nb = rhs_.
   std::vector<double> diag_, rhs_, to_minus_, to_plus_;
-  // Work arrays: boundary face values, gradients, line factors.
-  std::vector<double> ub_, vb_, gux_, guy_, gvx_, gvy_, nb_, gnx_, gny_, l_, d_, u_, s_, g_, y_;
+  // By cell: the couplings to the eta neighbours below and above, the lines'
+  // factors of them, and the couplings to the xi neighbours before and after.
+  std::vector<double> below_, above_, inv_pivot_, l_over_pivot_, g_, before_, after_;
+  // Work arrays: boundary face values, gradients, a line's forward sweep.
+  std::vector<double> ub_, vb_, gux_, guy_, gvx_, gvy_, nb_, gnx_, gny_, y_;
 };
 
 }  // namespace cosim::flow
