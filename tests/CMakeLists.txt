@@ -5,7 +5,7 @@ if(NOT COSIM_PYTHON)
   message(FATAL_ERROR "/usr/bin/python3 not found: run scripts/setup")
 endif()
 foreach(suite oscillator swap faults strong_coupling structure c9_drop air design_cases robustness restart
-              command_line)
+              command_line turbulence)
   add_test(NAME interface.${suite}
            COMMAND ${COSIM_PYTHON} -m unittest -v test_${suite}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/interface)
@@ -30,7 +30,11 @@ add_test(NAME validation_design_cases
 add_test(NAME validation_c9_headline
          COMMAND ${COSIM_PYTHON} -m unittest -v test_design_cases_validation.C9HeadlineNumbers
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/validation)
-set_tests_properties(validation_design_cases validation_c9_headline PROPERTIES
+# Rigid bluff shells in a turbulent wake against Hoerner's drag (about 2 minutes).
+add_test(NAME validation_bluff_shells
+         COMMAND ${COSIM_PYTHON} -m unittest -v test_bluff_shells_validation
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/validation)
+set_tests_properties(validation_design_cases validation_c9_headline validation_bluff_shells PROPERTIES
   ENVIRONMENT "COSIM_BIN=${CMAKE_BINARY_DIR}/bin;PYTHONDONTWRITEBYTECODE=1"
   TIMEOUT 7200 LABELS validation)
 
