@@ -52,6 +52,7 @@ void AleFlowSolver::initialise(const std::vector<double>& u, const std::vector<d
   if (props_.turbulence.active()) {  // the free stream's nu~ everywhere (docs/fluid.md, "Turbulence")
     state_.nu_tilde.assign(state_.mesh.cells(), turbulence_.freestream(props_.kinematic_viscosity));
     turbulence_.update_distance(state_.grid, state_.mesh, state_.bc);
+    distance_step_ = state_.step;
     turbulence_.effective_viscosity(state_.mesh, state_.bc, props_.kinematic_viscosity, state_.nu_tilde, nu_faces_,
                                     nu_cells_);
   }
@@ -104,6 +105,7 @@ void AleFlowSolver::restore(const FlowState& c) {
 void AleFlowSolver::archive_state(StateArchive& a) {
   auto s = a.scope("flow");
   archive_fields(a, state_);
+  distance_step_ = -1;        // a loaded grid: the wall distance is computed afresh
   operator_current_ = false;  // as after a checkpoint: the pressure operator is rebuilt
 }
 
@@ -158,6 +160,12 @@ StepReport AleFlowSolver::advance(double dt) {
   PreviousTimeLevel level;
   if (bdf2) level = PreviousTimeLevel{true, dt, state_.u, state_.v, state_.mesh.volume, {}, state_.flux};
   v_old_ = state_.mesh.volume;
+  // The wall distance of the step's starting grid, the same for every
+  // iteration of a coupling window (and for its repeats): computed once a step.
+  if (props_.turbulence.active() && distance_step_ != state_.step) {
+    turbulence_.update_distance(state_.grid, state_.mesh, state_.bc);
+    distance_step_ = state_.step;
+  }
   if (state_.moved) {
     state_.grid_flux = swept_face_volumes(state_.grid, state_.next, geometry_);
     if (bdf2) level.swept = state_.grid_flux;
@@ -172,7 +180,6 @@ StepReport AleFlowSolver::advance(double dt) {
   if (props_.turbulence.active()) {
     // nu~ takes a backward-Euler step: this step's swept volumes, before BDF2 combines them.
     swept_rate_ = state_.grid_flux;
-    turbulence_.update_distance(state_.grid, state_.mesh, state_.bc);
     turbulence_.effective_viscosity(state_.mesh, state_.bc, props_.kinematic_viscosity, state_.nu_tilde, nu_faces_,
                                     nu_cells_);
   }
@@ -234,8 +241,12 @@ void AleFlowSolver::turbulence_step(double dt, StepReport& report) {
   std::vector<double>& rel = turbulence_flux_;
   rel.resize(m.faces());
   for (int f = 0; f < m.faces(); ++f) rel[f] = state_.flux[f] - swept_rate_[f];
-  const TurbulenceReport t = turbulence_.advance(m, state_.bc, props_.kinematic_viscosity, dt, v_old_, rel, state_.u,
-                                                 state_.v, state_.nu_tilde, state_.step, state_.t);
+  // Production sees the meridian-plane vorticity |du_r/dy - du_y/dr| (no swirl) of the
+  // velocity gradient the step's momentum rate took last, on this grid.
+  vorticity_.resize(m.cells());
+  for (int c = 0; c < m.cells(); ++c) vorticity_[c] = std::abs(work_.guy[c] - work_.gvx[c]);
+  const TurbulenceReport t = turbulence_.advance(m, state_.bc, props_.kinematic_viscosity, dt, v_old_, rel, vorticity_,
+                                                 state_.nu_tilde, state_.step, state_.t);
   report.turbulence_sweeps = t.sweeps;
   report.max_eddy_viscosity_ratio = t.max_eddy_viscosity_ratio;
 }

@@ -202,8 +202,7 @@ void Multigrid::build_hierarchy() {
     int n = L.ni * L.nj;
     L.x.assign(n, 0), L.b.assign(n, 0), L.r.assign(n, 0);
     factor_lines(L);
-    for (int colour = 0; colour < 2; ++colour)
-      L.eta_items[colour] = colour_items(L.ni, colour);
+    for (int colour = 0; colour < 2; ++colour) L.eta_items[colour] = colour_items(L.ni, colour);
     if (k + 1 < levels_.size()) {  // the nearer neighbour of each fine line's parent (mirrored at the ends)
       const Level& C = levels_[k + 1];
       L.near_i.resize(L.ni), L.near_j.resize(L.nj);
@@ -442,10 +441,17 @@ void Multigrid::eta_lines(Level& L, int colour) {
   for (int n = 0; n < n_groups; ++n) {
     const LineGroup& g = groups[n];
     switch (g.lines) {
-      case 8: line_j_group<8>(L, g.first); break;
-      case 4: line_j_group<4>(L, g.first); break;
-      case 2: line_j_group<2>(L, g.first); break;
-      default: line_j(L, g.first);
+      case 8:
+        line_j_group<8>(L, g.first);
+        break;
+      case 4:
+        line_j_group<4>(L, g.first);
+        break;
+      case 2:
+        line_j_group<2>(L, g.first);
+        break;
+      default:
+        line_j(L, g.first);
     }
   }
 }

@@ -73,28 +73,22 @@ void SaTransport::effective_viscosity(const FvMesh& m, const Boundaries& bc, dou
 
 void SaTransport::assemble(const FvMesh& m, const Boundaries& bc, double nu, double dt,
                            const std::vector<double>& volume_before, const std::vector<double>& rel,
-                           const std::vector<double>& u, const std::vector<double>& v,
-                           const std::vector<double>& nu_tilde) {
+                           const std::vector<double>& vorticity, const std::vector<double>& nu_tilde) {
   const physics::SpalartAllmarasConstants& k = closure_.constants();
   const int nc = m.cells(), nf = m.faces();
   const double nu_far = freestream(nu);
-  // Boundary face values: the velocities for the vorticity, nu~ for its gradient.
-  ub_.assign(nf, 0.0), vb_.assign(nf, 0.0), nb_.assign(nf, 0.0);
+  // nu~ at the boundary faces, for its gradient: 0 at walls, the free stream's, or the cell's.
+  nb_.assign(nf, 0.0);
   for (int f = 0; f < nf; ++f) {
     if (m.minus[f] >= 0 && m.plus[f] >= 0) continue;
-    const int c = m.inner_cell(f);
-    boundary_velocity(m, bc, f, u[c], v[c], ub_[f], vb_[f]);
     const BoundaryKind kind = bc[m.side(f)].kind;
-    nb_[f] = kind == BoundaryKind::Wall ? 0.0 : kind == BoundaryKind::FarField ? nu_far : nu_tilde[c];
+    nb_[f] = kind == BoundaryKind::Wall ? 0.0 : kind == BoundaryKind::FarField ? nu_far : nu_tilde[m.inner_cell(f)];
   }
-  gauss_gradient_pair(m, u, ub_, gux_, guy_, v, vb_, gvx_, gvy_);
   gauss_gradient(m, nu_tilde, nb_, gnx_, gny_);
 
   diag_.resize(nc), rhs_.resize(nc);
   for (int c = 0; c < nc; ++c) {
-    // The meridian-plane vorticity |du_r/dy - du_y/dr| (no swirl).
-    const double omega = std::abs(guy_[c] - gvx_[c]);
-    const physics::SaSourceTerms s = closure_.source_terms(nu_tilde[c], nu, omega, distance_[c]);
+    const physics::SaSourceTerms s = closure_.source_terms(nu_tilde[c], nu, vorticity[c], distance_[c]);
     const double cross = k.c_b2 / k.sigma * (gnx_[c] * gnx_[c] + gny_[c] * gny_[c]);
     diag_[c] = m.volume[c] * (1.0 + dt * s.destruction_rate);
     rhs_[c] = volume_before[c] * nu_tilde[c] + dt * m.volume[c] * (s.production + cross);
@@ -180,9 +174,9 @@ int SaTransport::solve(const FvMesh& m, std::vector<double>& x) {
 
 TurbulenceReport SaTransport::advance(const FvMesh& m, const Boundaries& bc, double nu, double dt,
                                       const std::vector<double>& volume_before, const std::vector<double>& rel,
-                                      const std::vector<double>& u, const std::vector<double>& v,
-                                      std::vector<double>& nu_tilde, long step, double t) {
-  assemble(m, bc, nu, dt, volume_before, rel, u, v, nu_tilde);
+                                      const std::vector<double>& vorticity, std::vector<double>& nu_tilde, long step,
+                                      double t) {
+  assemble(m, bc, nu, dt, volume_before, rel, vorticity, nu_tilde);
   factor_lines(m);
   TurbulenceReport report;
   report.sweeps = solve(m, nu_tilde);

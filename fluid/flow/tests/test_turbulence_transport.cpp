@@ -43,9 +43,9 @@ TEST(SaTransport, UniformFieldStaysUniformOnAMovingGrid) {
   // The air at rest: the relative flux is minus the grid's.
   std::vector<double> rel = swept_face_volumes(before, after, Geometry::Axisymmetric);
   for (double& g : rel) g = -g / dt;
-  const std::vector<double> u(m1.cells(), 0.0), v(m1.cells(), 0.0);
+  const std::vector<double> vorticity(m1.cells(), 0.0);
   std::vector<double> nu_tilde(m1.cells(), sa.freestream(nu));
-  sa.advance(m1, bc, nu, dt, m0.volume, rel, u, v, nu_tilde, 1, dt);
+  sa.advance(m1, bc, nu, dt, m0.volume, rel, vorticity, nu_tilde, 1, dt);
   for (int c = 0; c < m1.cells(); ++c) EXPECT_NEAR(nu_tilde[c], sa.freestream(nu), 1e-14) << "cell " << c;
 }
 
@@ -72,8 +72,8 @@ TEST(SaTransport, ClosedBoxConservesButForTheCb2Source) {
     total_before += m.volume[c] * before[c];
     source += dt * m.volume[c] * k.c_b2 / k.sigma * (gx[c] * gx[c] + gy[c] * gy[c]);
   }
-  const std::vector<double> u(m.cells(), 0.0), v(m.cells(), 0.0), rel(m.faces(), 0.0);
-  sa.advance(m, bc, nu, dt, m.volume, rel, u, v, nu_tilde, 1, dt);
+  const std::vector<double> vorticity(m.cells(), 0.0), rel(m.faces(), 0.0);
+  sa.advance(m, bc, nu, dt, m.volume, rel, vorticity, nu_tilde, 1, dt);
   for (int c = 0; c < m.cells(); ++c) total_after += m.volume[c] * nu_tilde[c];
   EXPECT_GT(source, 0.0);
   EXPECT_NEAR(total_after, total_before + source, 1e-12 * total_before);
@@ -92,15 +92,16 @@ TEST(SaTransport, StaysNonNegativeBesideAWallUnderShear) {
   SaTransport sa(settings);
   sa.update_distance(g, m, bc);
   for (int c = 0; c < m.cells(); ++c) EXPECT_NEAR(sa.distance()[c], m.yc[c], 1e-14);
-  // A strong shear layer and a nu~ that varies by orders of magnitude.
-  std::vector<double> u(m.cells()), v(m.cells()), nu_tilde(m.cells());
+  // Two strong shear layers, u_r = tanh(20 (y - 0.5)) and u_y = 5 tanh(30 (y - 0.3))
+  // (Omega = |du_r/dy|), and a nu~ that varies by orders of magnitude.
+  std::vector<double> vorticity(m.cells()), nu_tilde(m.cells());
   for (int c = 0; c < m.cells(); ++c) {
-    u[c] = std::tanh(20 * (m.yc[c] - 0.5)), v[c] = 5.0 * std::tanh(30 * (m.yc[c] - 0.3));
+    vorticity[c] = 20.0 / std::pow(std::cosh(20 * (m.yc[c] - 0.5)), 2);
     nu_tilde[c] = 1e-3 * std::exp(-20 * std::pow(m.yc[c] - 0.4, 2)) + 1e-9;
   }
   std::vector<double> rel(m.faces(), 0.0);
   for (int step = 1; step <= 20; ++step) {
-    const TurbulenceReport r = sa.advance(m, bc, nu, dt, m.volume, rel, u, v, nu_tilde, step, step * dt);
+    const TurbulenceReport r = sa.advance(m, bc, nu, dt, m.volume, rel, vorticity, nu_tilde, step, step * dt);
     EXPECT_GT(r.max_eddy_viscosity_ratio, 0.0);
     for (double x : nu_tilde) ASSERT_GE(x, 0.0) << "step " << step;
   }
@@ -114,9 +115,9 @@ TEST(SaTransport, NegativeValueStopsTheStepNamingIt) {
   SaTransport sa(settings);
   sa.update_distance(testing::rectangle(4, 4, 0.0, 1.0, 0.0, 1.0), m, bc);
   std::vector<double> nu_tilde(m.cells(), -1e-3);
-  const std::vector<double> u(m.cells(), 0.0), v(m.cells(), 0.0), rel(m.faces(), 0.0);
+  const std::vector<double> vorticity(m.cells(), 0.0), rel(m.faces(), 0.0);
   try {
-    sa.advance(m, bc, 1e-3, 0.01, m.volume, rel, u, v, nu_tilde, 42, 0.42);
+    sa.advance(m, bc, 1e-3, 0.01, m.volume, rel, vorticity, nu_tilde, 42, 0.42);
     FAIL() << "a negative nu~ was accepted";
   } catch (const DivergenceError& e) {
     EXPECT_EQ(e.step, 42);

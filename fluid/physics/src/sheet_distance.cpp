@@ -26,18 +26,58 @@ double SheetDistance::operator()(double r, double y) const {
   return d;
 }
 
+namespace {
+
+constexpr std::size_t kBlock = 8;  // points, and segments, taken together
+
+struct Box {
+  double r0 = 1e300, r1 = -1e300, y0 = 1e300, y1 = -1e300;
+  void add(double r, double y) {
+    r0 = std::min(r0, r), r1 = std::max(r1, r), y0 = std::min(y0, y), y1 = std::max(y1, y);
+  }
+};
+
+// The smallest squared distance between two boxes (0 when they overlap).
+double gap2(const Box& a, const Box& b) {
+  const double dr = std::max({0.0, a.r0 - b.r1, b.r0 - a.r1}), dy = std::max({0.0, a.y0 - b.y1, b.y0 - a.y1});
+  return dr * dr + dy * dy;
+}
+
+}  // namespace
+
 void SheetDistance::distances(const double* r, const double* y, std::size_t n, double* d) const {
-  // Segments outside, points inside: the point loop is element-wise (a
-  // running minimum per point, no reduction), so it vectorises as it stands.
-  std::fill(d, d + n, 1e300);
-  for (std::size_t k = 0; k < ar_.size(); ++k) {
-    const double ar = ar_[k], ay = ay_[k], dr = dr_[k], dy = dy_[k], w = inv_length2_[k];
-    for (std::size_t p = 0; p < n; ++p) {
-      const double pr = r[p] - ar, py = y[p] - ay;
-      double t = (pr * dr + py * dy) * w;
-      t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
-      const double er = pr - t * dr, ey = py - t * dy, e2 = er * er + ey * ey;
-      d[p] = e2 < d[p] ? e2 : d[p];
+  // Points and segments in blocks of eight. For each block of points the
+  // blocks of segments are taken nearest box first, and a segment block whose
+  // box lies farther than every point's nearest so far cannot hold a nearer
+  // point: the result is the exact minimum over all segments.
+  const std::size_t m = ar_.size(), segment_blocks = (m + kBlock - 1) / kBlock;
+  std::vector<Box> segment_box(segment_blocks);
+  for (std::size_t k = 0; k < m; ++k) {
+    segment_box[k / kBlock].add(ar_[k], ay_[k]);
+    segment_box[k / kBlock].add(ar_[k] + dr_[k], ay_[k] + dy_[k]);
+  }
+  std::vector<std::pair<double, std::size_t>> order(segment_blocks);
+  for (std::size_t p0 = 0; p0 < n; p0 += kBlock) {
+    const std::size_t p1 = std::min(n, p0 + kBlock);
+    Box points;
+    for (std::size_t p = p0; p < p1; ++p) points.add(r[p], y[p]), d[p] = 1e300;
+    for (std::size_t b = 0; b < segment_blocks; ++b) order[b] = {gap2(points, segment_box[b]), b};
+    std::sort(order.begin(), order.end());
+    for (const auto& [gap, b] : order) {
+      double worst = 0.0;
+      for (std::size_t p = p0; p < p1; ++p) worst = std::max(worst, d[p]);
+      if (gap > worst) break;
+      const std::size_t k1 = std::min(m, (b + 1) * kBlock);
+      for (std::size_t k = b * kBlock; k < k1; ++k) {
+        const double ar = ar_[k], ay = ay_[k], dr = dr_[k], dy = dy_[k], w = inv_length2_[k];
+        for (std::size_t p = p0; p < p1; ++p) {
+          const double pr = r[p] - ar, py = y[p] - ay;
+          double t = (pr * dr + py * dy) * w;
+          t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+          const double er = pr - t * dr, ey = py - t * dy, e2 = er * er + ey * ey;
+          d[p] = e2 < d[p] ? e2 : d[p];
+        }
+      }
     }
   }
   for (std::size_t p = 0; p < n; ++p) d[p] = std::sqrt(d[p]);

@@ -48,6 +48,32 @@ TEST(SheetDistance, RepeatedNodesAreHarmless) {
   EXPECT_DOUBLE_EQ(d(0.5, -2.0), 2.0);
 }
 
+// The blocks that are skipped never hold a nearer point: the result equals the
+// minimum over every segment, on a wavy polyline of many segments and points
+// near and far from it.
+TEST(SheetDistance, EqualsTheMinimumOverEverySegment) {
+  std::vector<double> r, y;
+  for (int k = 0; k <= 97; ++k) {
+    const double s = k / 97.0;
+    r.push_back(2.0 * std::sin(M_PI * s) + 0.1 * std::sin(17 * s)),
+        y.push_back(std::cos(M_PI * s) + 0.05 * std::cos(23 * s));
+  }
+  const SheetDistance d(r, y);
+  std::vector<double> pr, py;
+  for (int i = 0; i < 60; ++i)
+    for (int j = 0; j < 50; ++j) pr.push_back(0.05 * i + 0.001 * j * j), py.push_back(-1.5 + 0.06 * j + 0.002 * i);
+  std::vector<double> got(pr.size());
+  d.distances(pr.data(), py.data(), pr.size(), got.data());
+  for (std::size_t p = 0; p < pr.size(); ++p) {
+    double best = 1e300;
+    for (std::size_t k = 0; k + 1 < r.size(); ++k) {
+      const SheetDistance one({r[k], r[k + 1]}, {y[k], y[k + 1]});
+      best = std::min(best, one(pr[p], py[p]));
+    }
+    ASSERT_EQ(got[p], best) << "point " << p;
+  }
+}
+
 TEST(SheetDistance, TooFewNodesAreRefused) {
   EXPECT_THROW(SheetDistance({1.0}, {1.0}), std::invalid_argument);
   EXPECT_THROW(SheetDistance({1.0, 2.0}, {1.0}), std::invalid_argument);

@@ -195,6 +195,8 @@ class AleFlowSolver {
   std::vector<double> nu_faces_, nu_cells_;  // nu + nu_t of this step (turbulent runs)
   std::vector<double> swept_rate_;           // this step's swept volumes / dt (the nu~ step's grid flux)
   std::vector<double> turbulence_flux_;      // the nu~ step's relative flux F - swept_rate
+  std::vector<double> vorticity_;            // the nu~ step's vorticity magnitude by cell [1/s]
+  long distance_step_ = -1;                  // the step whose starting grid the wall distance is of
   // The viscosity the momentum sees this step: molecular, or nu + nu_t.
   Viscosity viscosity() const {
     if (!props_.turbulence.active()) return Viscosity(props_.kinematic_viscosity);

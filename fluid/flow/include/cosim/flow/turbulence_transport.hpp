@@ -62,18 +62,18 @@ class SaTransport {
 
   // One step of nu~ (the header's equation): volume_before is V^n, relative
   // flux F - G of this step's grid motion (its face sum -(V^{n+1} - V^n) / dt),
-  // u, v the new cell velocities. Throws DivergenceError naming the step and
-  // the first cell where nu~ is negative or not finite.
+  // vorticity the cells' |du_r/dy - du_y/dr| [1/s] that production sees (the
+  // flow step's own velocity gradient). Throws DivergenceError naming the step
+  // and the first cell where nu~ is negative or not finite.
   TurbulenceReport advance(const FvMesh& mesh, const Boundaries& bc, double nu, double dt,
                            const std::vector<double>& volume_before, const std::vector<double>& relative_flux,
-                           const std::vector<double>& u, const std::vector<double>& v, std::vector<double>& nu_tilde,
-                           long step, double t);
+                           const std::vector<double>& vorticity, std::vector<double>& nu_tilde, long step, double t);
 
   double freestream(double nu) const { return settings_.freestream_ratio * nu; }
 
  private:
   void assemble(const FvMesh& m, const Boundaries& bc, double nu, double dt, const std::vector<double>& volume_before,
-                const std::vector<double>& relative_flux, const std::vector<double>& u, const std::vector<double>& v,
+                const std::vector<double>& relative_flux, const std::vector<double>& vorticity,
                 const std::vector<double>& nu_tilde);
   void factor_lines(const FvMesh& m);
   int solve(const FvMesh& m, std::vector<double>& nu_tilde);
@@ -86,8 +86,8 @@ class SaTransport {
   // By cell: the couplings to the eta neighbours below and above, the lines'
   // factors of them, and the couplings to the xi neighbours before and after.
   std::vector<double> below_, above_, inv_pivot_, l_over_pivot_, g_, before_, after_;
-  // Work arrays: boundary face values, gradients, a line's forward sweep.
-  std::vector<double> ub_, vb_, gux_, guy_, gvx_, gvy_, nb_, gnx_, gny_, y_;
+  // Work arrays: nu~'s boundary face values and gradient, a line's forward sweep.
+  std::vector<double> nb_, gnx_, gny_, y_;
 };
 
 }  // namespace cosim::flow
