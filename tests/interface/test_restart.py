@@ -194,6 +194,14 @@ class RestartC9Bdf2(RestartC9):
     test_fluid_killed_and_restarted_is_bit_identical = None  # one victim serves: the fluid's state is what differs
 
 
+class RestartC9Turbulent(RestartC9):
+    """The same with the Spalart-Allmaras model, whose nu~ is part of the flow's state and whose wall distance
+    is computed afresh from the loaded grid: the fluid killed, restarted, bit for bit."""
+
+    SETS = RestartC9.SETS + ["--set", "fluid.turbulence=spalart_allmaras"]
+    test_structure_killed_and_restarted_is_bit_identical = None  # one victim serves: the fluid's state is what differs
+
+
 class RestartC9LinearLoads(RestartC9):
     """The same with the loads linear in time over each window: the next window's start loads (the scheme's
     load_interpolation/) are part of the checkpoint. At CFL 2, where the case runs stably with them."""

@@ -53,8 +53,7 @@ void AleFlowSolver::initialise(const std::vector<double>& u, const std::vector<d
     state_.nu_tilde.assign(state_.mesh.cells(), turbulence_.freestream(props_.kinematic_viscosity));
     turbulence_.update_distance(state_.grid, state_.mesh, state_.bc);
     distance_step_ = state_.step;
-    turbulence_.effective_viscosity(state_.mesh, state_.bc, props_.kinematic_viscosity, state_.nu_tilde, nu_faces_,
-                                    nu_cells_);
+    update_effective_viscosity();
   }
 }
 
@@ -100,6 +99,7 @@ void AleFlowSolver::checkpoint_into(FlowState& c) {
 void AleFlowSolver::restore(const FlowState& c) {
   state_ = c;
   operator_current_ = false;
+  update_effective_viscosity();
 }
 
 void AleFlowSolver::archive_state(StateArchive& a) {
@@ -107,6 +107,7 @@ void AleFlowSolver::archive_state(StateArchive& a) {
   archive_fields(a, state_);
   distance_step_ = -1;        // a loaded grid: the wall distance is computed afresh
   operator_current_ = false;  // as after a checkpoint: the pressure operator is rebuilt
+  update_effective_viscosity();
 }
 
 void AleFlowSolver::project(double dt_over_rho, std::vector<double>& q, StepReport& report) {
@@ -180,8 +181,6 @@ StepReport AleFlowSolver::advance(double dt) {
   if (props_.turbulence.active()) {
     // nu~ takes a backward-Euler step: this step's swept volumes, before BDF2 combines them.
     swept_rate_ = state_.grid_flux;
-    turbulence_.effective_viscosity(state_.mesh, state_.bc, props_.kinematic_viscosity, state_.nu_tilde, nu_faces_,
-                                    nu_cells_);
   }
   if (bdf2) step_grid_flux(w, level.swept, state_.previous.swept, dt, state_.grid_flux);
   const FvMesh& m = state_.mesh;
@@ -249,6 +248,13 @@ void AleFlowSolver::turbulence_step(double dt, StepReport& report) {
                                                  state_.nu_tilde, state_.step, state_.t);
   report.turbulence_sweeps = t.sweeps;
   report.max_eddy_viscosity_ratio = t.max_eddy_viscosity_ratio;
+  update_effective_viscosity();
+}
+
+void AleFlowSolver::update_effective_viscosity() {
+  if (!props_.turbulence.active()) return;
+  turbulence_.effective_viscosity(state_.mesh, state_.bc, props_.kinematic_viscosity, state_.nu_tilde, nu_faces_,
+                                  nu_cells_);
 }
 
 std::vector<double> AleFlowSolver::eddy_viscosity() const {

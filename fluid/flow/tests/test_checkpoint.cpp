@@ -59,22 +59,24 @@ struct Fluid {
 // As the implicit scheme runs: every step saves, attempts, restores and
 // repeats; the last repeat stands and the next step starts from it.
 static void check_repeats(flow::Predictor predictor, double dt, flow::TimeScheme scheme = flow::TimeScheme::Euler,
-                          bool nonorthogonal_pressure = false) {
+                          bool nonorthogonal_pressure = false, bool turbulent = false) {
   grid::GridSettings s;
   s.cells_around = 40, s.cells_out = 30, s.first_cell_m = 0.02, s.far_field_radius_m = 20;
   flow::FlowProperties p;
   p.density = 1.225, p.kinematic_viscosity = 1.5e-5, p.predictor = predictor;
   p.time_scheme = scheme, p.nonorthogonal_pressure = nonorthogonal_pressure;
+  if (turbulent) p.turbulence.model = flow::TurbulenceModel::SpalartAllmaras;
   Fluid f(s, shape(0, dt), p);
   for (int n = 1; n <= 4; ++n) {
     const grid::CGrid saved_grid = f.grid;
     const flow::FlowState saved = f.solver.checkpoint();
     f.step(n, dt);
-    const std::vector<double> x1 = f.grid.grid().x, u1 = f.solver.u(), p1 = f.solver.p();
+    const std::vector<double> x1 = f.grid.grid().x, u1 = f.solver.u(), p1 = f.solver.p(), nu1 = f.solver.nu_tilde();
     for (int repeat = 0; repeat < 2; ++repeat) {
       f.grid = saved_grid;
       f.solver.restore(saved);
       f.step(n, dt);
+      EXPECT_EQ(f.solver.nu_tilde(), nu1) << "nu_tilde, step " << n << ", repeat " << repeat;
       EXPECT_EQ(f.grid.grid().x, x1) << "grid, step " << n << ", repeat " << repeat;
       EXPECT_EQ(f.solver.u(), u1) << "u, step " << n << ", repeat " << repeat;
       EXPECT_EQ(f.solver.p(), p1) << "p, step " << n << ", repeat " << repeat;
@@ -92,6 +94,11 @@ TEST(FluidCheckpoint, ImplicitPredictorRepeatsBitForBit) { check_repeats(flow::P
 // non-orthogonal pressure term as well.
 TEST(FluidCheckpoint, Bdf2RepeatsBitForBit) {
   check_repeats(flow::Predictor::Implicit, 2e-3, flow::TimeScheme::Bdf2, true);
+}
+// The Spalart-Allmaras variable is part of the flow's state; the wall distance
+// is of the step's starting grid, which a restore returns to.
+TEST(FluidCheckpoint, TurbulentStepRepeatsBitForBit) {
+  check_repeats(flow::Predictor::Implicit, 2e-3, flow::TimeScheme::Euler, false, true);
 }
 
 // The same through the fluid participant (grid, flow, surface loads), driven as

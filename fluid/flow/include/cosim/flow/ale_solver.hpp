@@ -192,7 +192,7 @@ class AleFlowSolver {
   bool operator_current_ = false;
   FlowState state_;
   SaTransport turbulence_;
-  std::vector<double> nu_faces_, nu_cells_;  // nu + nu_t of this step (turbulent runs)
+  std::vector<double> nu_faces_, nu_cells_;  // nu + nu_t of the state's nu~ (turbulent runs)
   std::vector<double> swept_rate_;           // this step's swept volumes / dt (the nu~ step's grid flux)
   std::vector<double> turbulence_flux_;      // the nu~ step's relative flux F - swept_rate
   std::vector<double> vorticity_;            // the nu~ step's vorticity magnitude by cell [1/s]
@@ -203,6 +203,8 @@ class AleFlowSolver {
     return Viscosity(props_.kinematic_viscosity, nu_faces_, nu_cells_);
   }
   void turbulence_step(double dt, StepReport& report);
+  // nu + nu_t by face and cell from the state's nu~: after each step, restore and load.
+  void update_effective_viscosity();
   // Work arrays.
   MomentumWorkspace work_;
   ImplicitMomentum implicit_;
