@@ -12,9 +12,11 @@ Recovery Systems Design Manual, NWC TP 6575, 1991, ch. 5; docs/design-cases.md):
 * Towed (infinite mass, constant speed V): steady drag F_s = the mean load-cell
   force over the last 30 % of the run; C_x = F_max / F_s (Knacke Table 5-1: about
   1.7 for flat circular); C_D0 = F_s / (q S0), q = rho V^2 / 2.
-* Released (a drop or a deployment at speed), runs of 2 s or more: terminal rate
-  V_t = mean descent rate over the last 0.2 s; C_D0 = 2 W / (rho V_t^2 S0), W the
-  whole system's weight (Knacke 0.75-0.80); D_p / D0 over the last 0.2 s (Knacke
+* Released (a drop or a deployment at speed), runs with a terminal window
+  (scripts/terminal_window.py: whole breathing periods after the first full
+  opening, or a steady descent): terminal rate V_t = the mean descent rate over
+  it; C_D0 = 2 W / (rho V_t^2 S0), W the whole system's weight (Knacke
+  0.75-0.80); D_p / D0, its mean and standard deviation over the window (Knacke
   0.64-0.70); the time after which the descent rate stays within 10 % of V_t. For
   any run, the equilibrium rate of Knacke's C_D0 0.775, V_eq = sqrt(2 W / (rho
   0.775 S0)), and a deployment's first time within 10 % of it.
@@ -34,6 +36,7 @@ import h5py
 import numpy as np
 
 from run_air import case_key
+from terminal_window import first_full_opening, terminal_window, window_mean
 
 KNACKE_FLAT_CIRCULAR = {"cd0": (0.75, 0.80), "dp_d0": (0.64, 0.70), "cx": 1.7, "n": 8.0}
 
@@ -75,6 +78,7 @@ def design_numbers(run_dir):
         force = np.array(f["/payload/force"])
         v = np.array(f["/payload/velocity"])
         cx = np.array(f["/structure/canopy/x"])
+        volume = np.array(f["/structure/canopy/volume"])
         mass = float(np.array(f["/structure/model/node_mass"]).sum() * st.get("gores", 28))
         gravity = float(case_key(st, "gravity_m_per_s2", 9.80665))
     rho = None
@@ -85,8 +89,8 @@ def design_numbers(run_dir):
                 rho = float(f["/forces"].attrs["density_kg_m3"])
     if rho is None:
         rho = float(case_key(case.get("fluid", {}), "density_kg_per_m3", 1.225))
-    n = min(len(t), len(force), len(cx))
-    t, force, v, cx = t[:n], force[:n], v[:n], cx[:n]
+    n = min(len(t), len(force), len(cx), len(volume))
+    t, force, v, cx, volume = t[:n], force[:n], v[:n], cx[:n], volume[:n]
     towed = st.get("support") == "towed"
     speed = abs(float(case_key(st, "tow_velocity_m_per_s", case_key(st, "initial_velocity_m_per_s", 0.0))))
     dp = 2.0 * cx.max(axis=1)
@@ -107,13 +111,13 @@ def design_numbers(run_dir):
         out["opening_force_coefficient_cx"] = float(force[k]) / f_s
         out["dp_d0_steady"] = float(dp[steady].mean() / d0)
         return out
-    last = t >= t[-1] - 0.2
-    vt = float(-v[last].mean())
-    # The run's own terminal rate needs a run that has settled (2 s or more).
-    if vt > 0 and t[-1] - t[0] >= 2.0:
+    window = terminal_window(t, -v, dp, first_full_opening(t, volume))
+    vt = window_mean(t, -v, window)[0] if "reason" not in window else 0.0
+    # The run's own terminal numbers need a window of whole breaths or steady descent.
+    if vt > 0:
         out["terminal_rate_m_s"] = vt
         out["cd0_terminal"] = 2.0 * mass * gravity / (rho * vt * vt * s0)
-        out["dp_d0_terminal"] = float(dp[last].mean() / d0)
+        out["dp_d0_terminal"], out["dp_d0_terminal_sd"] = (x / d0 for x in window_mean(t, dp, window))
         off = np.where(np.abs(-v / vt - 1.0) > 0.1)[0]
         if len(off) and off[-1] + 1 < n:
             out["time_to_within_10pct_of_terminal_s"] = float(t[off[-1] + 1] - t[0])

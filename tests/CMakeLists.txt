@@ -51,3 +51,6 @@ set_tests_properties(cluster.slurm_sweep PROPERTIES
 add_test(NAME scripts.compare_runs COMMAND ${COSIM_PYTHON} -m unittest -v test_compare_runs
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
 set_tests_properties(scripts.compare_runs PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120)
+add_test(NAME scripts.terminal_window COMMAND ${COSIM_PYTHON} -m unittest -v test_terminal_window
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
+set_tests_properties(scripts.terminal_window PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120)

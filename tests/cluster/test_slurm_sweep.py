@@ -151,8 +151,12 @@ class SlurmSweep(unittest.TestCase):
         self.assertEqual([float(r["structure.payload_mass_kg"]) for r in rows], [10, 30])
         for r in rows:
             self.assertEqual(int(r["steps"]), 500)
-            # free fall from rest over 0.05 s: mean descent rate g t_end / 2 (records every 1e-3 s)
-            self.assertAlmostEqual(float(r["terminal_descent_rate_m_s"]), G * 0.025, delta=2e-3 * G * 0.025)
+            # free fall from rest over 0.05 s: no terminal rate (an empty column), and the mean descent rate
+            # at the end, over the whole run here, g t_end / 2 (records every 1e-3 s)
+            self.assertEqual(r["terminal_descent_rate_m_s"], "")
+            with open(os.path.join(out, r["run_dir"], "summary.json")) as f:
+                s = json.load(f)
+            self.assertAlmostEqual(s["descent_rate_end_m_s"], G * 0.025, delta=2e-3 * G * 0.025)
         logs = [n for n in os.listdir(out) if n.startswith("slurm-") and n.endswith(".out")]
         self.assertEqual(len(logs), 2)
 

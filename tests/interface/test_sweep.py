@@ -58,8 +58,12 @@ class Sweep(unittest.TestCase):
             run_dir = os.path.join(out, r["run_dir"])
             with open(os.path.join(run_dir, "summary.json")) as f:
                 s = json.load(f)
-            # the table carries the summary's numbers
-            self.assertEqual(float(r["terminal_descent_rate_m_s"]), float("%.10g" % s["terminal_descent_rate_m_s"]))
+            # the table carries the summary's numbers; 0.05 s of free fall has no terminal rate, so its
+            # column is empty and the summary says why
+            self.assertEqual(float(r["peak_force_n"]), float("%.10g" % s["peak_force_n"]))
+            self.assertEqual(r["terminal_descent_rate_m_s"], "")
+            self.assertIsNone(s["terminal_descent_rate_m_s"])
+            self.assertIn("too short", s["terminal_note"])
             self.assertEqual(int(r["steps"]), 500)  # 0.05 s at run.dt_max_s 1e-4
             with open(os.path.join(run_dir, "case.json")) as f:
                 case = json.load(f)
@@ -69,7 +73,7 @@ class Sweep(unittest.TestCase):
                 t, v = np.array(f["/time"]), np.array(f["/payload/velocity"])
             # free fall from rest: v = -g t at the payload while the lines stay slack
             self.assertAlmostEqual(v[-1], -G * t[-1], delta=1e-3 * G * t[-1])
-            self.assertAlmostEqual(float(r["terminal_descent_rate_m_s"]), -v[t >= t[-1] - 0.2].mean(), delta=1e-9)
+            self.assertAlmostEqual(s["descent_rate_end_m_s"], -v[t >= t[-1] - 0.2].mean(), delta=1e-9)
 
         # Again: the finished points are skipped, the failed one is tried again.
         mtime = os.path.getmtime(os.path.join(out, "p000", "summary.json"))

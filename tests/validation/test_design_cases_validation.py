@@ -40,8 +40,10 @@ def summary(run_dir):
 class C9HeadlineNumbers(unittest.TestCase):
     """The README's headline numbers of the 3 s C-9 drop (configs/c9_half_scale.json,
     about 1 min): each within the tolerance the README states for it (the step study:
-    force at first opening and opening time to 3 %, terminal rate to 3 %; the swept-mass
-    rate equal to rho V S_mouth within 10 %, the paper's requirement).
+    force at first opening and opening time to 3 %, the descent rate at 3 s to 3 %; the
+    swept-mass rate equal to rho V S_mouth within 10 %, the paper's requirement). 3 s
+    hold less than two breaths after the first full opening: no terminal numbers
+    (scripts/terminal_window.py), and summarize says so.
 
         ctest --test-dir build -L validation -R c9_headline
     """
@@ -57,17 +59,16 @@ class C9HeadlineNumbers(unittest.TestCase):
                              key=lambda p: p[1])
         self.assertAlmostEqual(first, 193.7, delta=0.03 * 193.7)
         self.assertAlmostEqual(t_first, 0.62, delta=0.03)
-        # terminal descent rate (mean over 2.8-3 s): 5.46 m/s; the paper's test 18 ft/s within 15 %
-        self.assertAlmostEqual(s["terminal_descent_rate_m_s"], 5.46, delta=0.03 * 5.46)
-        self.assertAlmostEqual(s["terminal_descent_rate_m_s"], 18 * 0.3048, delta=0.15 * 5.49)
+        # descent rate at the end (mean over 2.8-3 s): 5.46 m/s; the paper's test 18 ft/s within 15 %
+        self.assertAlmostEqual(s["descent_rate_end_m_s"], 5.46, delta=0.03 * 5.46)
+        self.assertAlmostEqual(s["descent_rate_end_m_s"], 18 * 0.3048, delta=0.15 * 5.49)
+        self.assertIsNone(s["terminal_descent_rate_m_s"])
+        self.assertIn("too short", s["terminal_note"])
         # swept-mass rate at the end: 47.5 kg/s (as the late included mass, to 3 %), equal to
         # rho V S_mouth within 10 %
         self.assertAlmostEqual(s["swept_mass_rate_end_kg_s"], 47.5, delta=0.03 * 47.5)
         self.assertAlmostEqual(s["swept_mass_rate_end_kg_s"] / s["rho_v_s_mouth_end_kg_s"], 1.0, delta=0.1)
-        # Knacke's flat circular canopy at terminal descent
-        self.assertAlmostEqual(s["design_cd0_terminal"], 0.755, delta=0.03 * 0.755)
-        self.assertGreater(s["design_dp_d0_terminal"], 0.64 - 0.02)  # Knacke 0.64-0.70
-        self.assertLess(s["design_dp_d0_terminal"], 0.70 + 0.02)
+        self.assertNotIn("design_cd0_terminal", s)
 
 
 class DesignCasesValidation(unittest.TestCase):
