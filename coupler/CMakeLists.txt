@@ -38,7 +38,8 @@ set_source_files_properties(src/restart.cpp PROPERTIES COMPILE_DEFINITIONS
                             COSIM_SOURCE_DESCRIPTION="${COSIM_SOURCE_DESCRIPTION}")
 target_link_libraries(cosim_coupler PUBLIC cosim_proto cosim_common Eigen3::Eigen)
 
-add_library(cosim_launcher STATIC launcher/launcher.cpp launcher/run_directory.cpp launcher/sweep.cpp)
+add_library(cosim_launcher STATIC launcher/launcher.cpp launcher/processes.cpp launcher/run_directory.cpp
+                                   launcher/sweep.cpp)
 target_include_directories(cosim_launcher PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/launcher)
 target_link_libraries(cosim_launcher PUBLIC cosim_coupler)
 # cosim sweep runs scripts/summarize on each point (COSIM_SCRIPTS overrides it).
