@@ -54,8 +54,6 @@ if(COSIM_BUILD_TESTS)
                               tests/test_extrapolation.cpp tests/test_added_mass_correction.cpp
                               tests/test_run_status.cpp tests/test_time_window_engine.cpp tests/test_sweep.cpp
                               tests/test_load_interpolation.cpp)
-  # The engine's parts are tested through their headers in src/.
-  target_include_directories(coupler_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(coupler_tests PRIVATE cosim_coupler cosim_launcher GTest::gtest_main Threads::Threads)
   gtest_discover_tests(coupler_tests)
 endif()

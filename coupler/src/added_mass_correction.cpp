@@ -1,4 +1,4 @@
-#include "added_mass_correction.hpp"
+#include "cosim/coupler/added_mass_correction.hpp"
 
 #include "cosim/coupler/participant.hpp"
 

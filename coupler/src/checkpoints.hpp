@@ -7,7 +7,7 @@
 #include "cosim/common/state_archive.hpp"
 #include "cosim/coupler/coupling_engine.hpp"
 #include "cosim/coupler/interface_state.hpp"
-#include "time_window.hpp"
+#include "cosim/coupler/time_window.hpp"
 
 #include <functional>
 

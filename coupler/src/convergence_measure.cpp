@@ -1,4 +1,4 @@
-#include "convergence_measure.hpp"
+#include "cosim/coupler/convergence_measure.hpp"
 
 #include "cosim/common/log.hpp"
 #include "cosim/coupler/participant.hpp"

@@ -1,4 +1,4 @@
-#include "coupling_scheme.hpp"
+#include "cosim/coupler/coupling_scheme.hpp"
 
 namespace cosim {
 

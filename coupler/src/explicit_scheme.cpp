@@ -3,8 +3,8 @@
 // (coupling_scheme.hpp). Its one part is optional: the added-mass
 // stabilisation's load correction (coupling.added_mass,
 // added_mass_correction.hpp) on the structure side.
-#include "added_mass_correction.hpp"
-#include "coupling_scheme.hpp"
+#include "cosim/coupler/added_mass_correction.hpp"
+#include "cosim/coupler/coupling_scheme.hpp"
 
 namespace cosim {
 namespace {

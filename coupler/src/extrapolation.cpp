@@ -1,4 +1,4 @@
-#include "extrapolation.hpp"
+#include "cosim/coupler/extrapolation.hpp"
 
 namespace cosim {
 

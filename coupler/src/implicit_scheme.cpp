@@ -5,14 +5,14 @@
 // LOADS carries, and (coupling.implicit.load_interpolation "linear" or
 // "blend") gives the structure the loads within the window through its load
 // part (load_interpolation.hpp).
-#include "coupling_scheme.hpp"
+#include "cosim/coupler/coupling_scheme.hpp"
 
-#include "convergence_measure.hpp"
 #include "cosim/common/log.hpp"
 #include "cosim/coupler/acceleration.hpp"
+#include "cosim/coupler/convergence_measure.hpp"
+#include "cosim/coupler/extrapolation.hpp"
+#include "cosim/coupler/load_interpolation.hpp"
 #include "coupling_records.hpp"
-#include "extrapolation.hpp"
-#include "load_interpolation.hpp"
 
 #include <Eigen/Dense>
 

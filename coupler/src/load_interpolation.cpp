@@ -1,4 +1,4 @@
-#include "load_interpolation.hpp"
+#include "cosim/coupler/load_interpolation.hpp"
 
 #include "cosim/coupler/participant.hpp"
 

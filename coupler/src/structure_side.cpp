@@ -17,9 +17,9 @@
 #include "cosim/coupler/coupling_engine.hpp"
 
 #include "checkpoints.hpp"
+#include "cosim/coupler/coupling_scheme.hpp"
 #include "cosim/coupler/interface_messages.hpp"
 #include "coupling_records.hpp"
-#include "coupling_scheme.hpp"
 #include "interface_checks.hpp"
 #include "wall_clock.hpp"
 

@@ -1,4 +1,4 @@
-#include "time_window.hpp"
+#include "cosim/coupler/time_window.hpp"
 
 #include "cosim/coupler/participant.hpp"
 

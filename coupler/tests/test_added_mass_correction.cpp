@@ -6,8 +6,8 @@
 //   => (m + M^) a_n = F + (M^ - M) a_{n-1}:
 // the monolithic a = F / (m + M) at once for M^ = M, and an error that falls by
 // (M^ - M) / (m + M^) each step for M^ > M.
-#include "added_mass_correction.hpp"
-#include "coupling_scheme.hpp"
+#include "cosim/coupler/added_mass_correction.hpp"
+#include "cosim/coupler/coupling_scheme.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The convergence measure of implicit coupling on known vectors against its
 // formula: converged when RMS(r) <= absolute_tolerance_pa or
 // |r| <= relative_tolerance |x~| (r = x~ - x), after min_iterations.
-#include "convergence_measure.hpp"
+#include "cosim/coupler/convergence_measure.hpp"
 
 #include "cosim/coupler/participant.hpp"
 

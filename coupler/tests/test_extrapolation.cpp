@@ -3,7 +3,7 @@
 // lengths; order 0 and the first window hand on the window's starting loads;
 // the "accepted_loads" base moves the extrapolation by the last accepted
 // iterate's departure from the fluid's loads.
-#include "extrapolation.hpp"
+#include "cosim/coupler/extrapolation.hpp"
 
 #include <gtest/gtest.h>
 

@@ -4,8 +4,8 @@
 // window its own loads; the start loads belong to the window (the same for
 // every iterate and repeat), are the last iterate's own loads, not the
 // blended ones, and survive a restart archive.
-#include "coupling_scheme.hpp"
-#include "load_interpolation.hpp"
+#include "cosim/coupler/coupling_scheme.hpp"
+#include "cosim/coupler/load_interpolation.hpp"
 
 #include <gtest/gtest.h>
 

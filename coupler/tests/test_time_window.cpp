@@ -1,5 +1,5 @@
 // The fluid's choice of the window length (PROTOCOL.md §6) and the end test.
-#include "time_window.hpp"
+#include "cosim/coupler/time_window.hpp"
 
 #include "cosim/coupler/participant.hpp"
 #include "test_support.hpp"

@@ -1,5 +1,5 @@
 // Geometric multigrid V-cycle and preconditioned CG, see multigrid.hpp.
-#include "multigrid.hpp"
+#include "cosim/flow/multigrid.hpp"
 
 #include "cosim/common/reduction.hpp"
 #include "cosim/common/threads.hpp"

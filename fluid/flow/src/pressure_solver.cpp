@@ -2,7 +2,7 @@
 // multigrid preconditioner, see pressure_solver.hpp.
 #include "cosim/flow/pressure_solver.hpp"
 
-#include "multigrid.hpp"
+#include "cosim/flow/multigrid.hpp"
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/Sparse>

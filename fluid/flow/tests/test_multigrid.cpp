@@ -2,7 +2,7 @@
 // restriction the transpose of the prolongation, the post-smoother the
 // pre-smoother's blocks in reverse order), on grids whose odd and even line
 // counts give every end case of the transfers and the smoother's groups.
-#include "../src/multigrid.hpp"
+#include "cosim/flow/multigrid.hpp"
 #include "test_grids.hpp"
 
 #include <gtest/gtest.h>

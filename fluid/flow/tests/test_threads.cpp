@@ -3,10 +3,10 @@
 // same bits on 2 and 3 threads as on 1; the CG, whose dot products sum in
 // blocks on more than one thread, agrees within its tolerance and gives the
 // same bits on 2 and 3 threads.
-#include "../src/multigrid.hpp"
 #include "cosim/common/threads.hpp"
 #include "cosim/flow/ale_solver.hpp"
 #include "cosim/flow/implicit_momentum.hpp"
+#include "cosim/flow/multigrid.hpp"
 #include "cosim/flow/pressure_solver.hpp"
 #include "test_grids.hpp"
 

@@ -27,10 +27,10 @@
 #include "cosim/common/state_archive.hpp"
 #include "cosim/coupler/adapters.hpp"
 #include "cosim/coupler/coupling_settings.hpp"
+#include "cosim/coupler/load_part.hpp"
 #include "cosim/coupler/participant.hpp"
+#include "cosim/coupler/time_window.hpp"
 #include "cosim/proto/messages.hpp"
-#include "load_part.hpp"
-#include "time_window.hpp"
 
 #include <memory>
 #include <string>

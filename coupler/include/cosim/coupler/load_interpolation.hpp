@@ -20,7 +20,7 @@
 #include "cosim/coupler/adapters.hpp"
 #include "cosim/coupler/coupling_settings.hpp"
 #include "cosim/coupler/interface_state.hpp"
-#include "load_part.hpp"
+#include "cosim/coupler/load_part.hpp"
 
 #include <memory>
 #include <vector>
