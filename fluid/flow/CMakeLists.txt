@@ -1,5 +1,5 @@
 # fluid/flow/: the ALE finite-volume Navier–Stokes solver, the `fluid`
-# executable (with the C-grid of fluid/grid/) and the fluid step benchmark.
+# executable (with the C-grid of fluid/grid/).
 add_library(cosim_flow
   src/geometry_metrics.cpp
   src/grid_motion.cpp
@@ -63,16 +63,6 @@ endif()
 
 add_executable(sphere_wake tools/sphere_wake.cpp)
 target_link_libraries(sphere_wake PRIVATE cosim_common)
-
-if(TARGET cosim_grid)
-  add_executable(fluid_step_bench ${PROJECT_SOURCE_DIR}/bench/fluid_step.cpp)
-  target_link_libraries(fluid_step_bench PRIVATE cosim_flow cosim_grid)
-  set_target_properties(fluid_step_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin/bench)
-  add_executable(fluid_kernels_bench ${PROJECT_SOURCE_DIR}/bench/fluid_kernels.cpp)
-  target_link_libraries(fluid_kernels_bench PRIVATE cosim_flow cosim_grid)
-  target_compile_definitions(fluid_kernels_bench PRIVATE COSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  set_target_properties(fluid_kernels_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin/bench)
-endif()
 
 # Validation cases (docs/validation.md): long runs through `cosim run`, labelled
 # `validation` so that the default suite stays fast: ctest -L validation.

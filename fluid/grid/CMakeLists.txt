@@ -1,6 +1,6 @@
 # fluid/grid/: the elliptic C-grid around the canopy: surface curve,
 # boundaries, clustering, elliptic solver, per-step update, grid velocity and
-# swept volumes, quality; the cgrid tool; its unit tests and benchmark.
+# swept volumes, quality; the cgrid tool; its unit tests.
 add_library(cosim_grid
   src/grid_settings.cpp
   src/clustering.cpp
@@ -19,11 +19,6 @@ target_compile_definitions(cosim_grid PRIVATE EIGEN_DONT_PARALLELIZE)  # the thr
 
 add_executable(cgrid cgrid.cpp)
 target_link_libraries(cgrid PRIVATE cosim_grid cosim_common)
-
-add_executable(grid_update_bench ${PROJECT_SOURCE_DIR}/bench/grid_update.cpp)
-target_link_libraries(grid_update_bench PRIVATE cosim_grid cosim_common)
-target_compile_definitions(grid_update_bench PRIVATE COSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-set_target_properties(grid_update_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin/bench)
 
 if(COSIM_BUILD_TESTS)
   add_executable(grid_tests

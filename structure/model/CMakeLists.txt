@@ -1,6 +1,6 @@
 # structure/model: the mass-spring-damper parachute model (paper eqs (3)-(6)),
-# its integrators (CVODE, and ARKODE's fixed-step DIRK), the `structure`
-# executable and its benchmark.
+# its integrators (CVODE, and ARKODE's fixed-step DIRK) and the `structure`
+# executable.
 find_package(SUNDIALS REQUIRED COMPONENTS arkode)
 add_library(cosim_structure_model
   src/parameters.cpp
@@ -39,9 +39,6 @@ if(COSIM_BUILD_TESTS)
   target_link_libraries(structure_model_tests PRIVATE cosim_structure_model GTest::gtest_main)
   gtest_discover_tests(structure_model_tests DISCOVERY_TIMEOUT 60)
 endif()
-
-add_executable(structure_step_bench ${PROJECT_SOURCE_DIR}/bench/structure_step.cpp)
-target_link_libraries(structure_step_bench PRIVATE cosim_structure_model)
 
 # The participant (the model as the coupling engine's StructureAdapter) needs the
 # coupler's adapter interface; the executable adds main().

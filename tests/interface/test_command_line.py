@@ -119,7 +119,7 @@ class BenchmarkCommandLine(unittest.TestCase):
     """The benchmark programs (README "Benchmarks") take their sizes as positionals, checked."""
     PROGRAMS = {"bench/coupling_latency": "ROUND_TRIPS", "bench/fluid_kernels_bench": "REPEATS",
                 "bench/fluid_step_bench": "STEPS", "bench/grid_update_bench": "SHAPES_H5",
-                "structure_step_bench": "STEPS"}
+                "bench/structure_step_bench": "STEPS"}
 
     def test_help_names_the_positionals(self):
         for program, first in self.PROGRAMS.items():
@@ -133,8 +133,8 @@ class BenchmarkCommandLine(unittest.TestCase):
                                      ("bench/fluid_kernels_bench", ["10", "0"], "THREADS"),
                                      ("bench/fluid_step_bench", ["10", "9"], "LEVELS"),
                                      ("bench/grid_update_bench", ["no-such.h5"], "SHAPES_H5"),
-                                     ("structure_step_bench", ["5"], "STEPS"),
-                                     ("structure_step_bench", ["300", "2"], "2")):
+                                     ("bench/structure_step_bench", ["5"], "STEPS"),
+                                     ("bench/structure_step_bench", ["300", "2"], "2")):
             r = run(exe(program), *argv)
             self.assertEqual(r.returncode, 2, (program, argv, r.stderr))
             self.assertIn(named, r.stderr, (program, argv))
