@@ -61,9 +61,6 @@ if(TARGET cosim_grid)
   endif()
 endif()
 
-add_executable(sphere_wake tools/sphere_wake.cpp)
-target_link_libraries(sphere_wake PRIVATE cosim_common)
-
 # Validation cases (docs/validation.md): long runs through `cosim run`, labelled
 # `validation` so that the default suite stays fast: ctest -L validation.
 if(COSIM_BUILD_TESTS AND TARGET cosim_grid AND TARGET cosim)

@@ -1,6 +1,6 @@
 # fluid/grid/: the elliptic C-grid around the canopy: surface curve,
 # boundaries, clustering, elliptic solver, per-step update, grid velocity and
-# swept volumes, quality; the cgrid tool; its unit tests.
+# swept volumes, quality; its unit tests.
 add_library(cosim_grid
   src/grid_settings.cpp
   src/clustering.cpp
@@ -16,9 +16,6 @@ add_library(cosim_grid
 target_include_directories(cosim_grid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cosim_grid PUBLIC cosim_common PRIVATE hdf5::hdf5 lapacke::lapacke OpenMP::OpenMP_CXX)
 target_compile_definitions(cosim_grid PRIVATE EIGEN_DONT_PARALLELIZE)  # the threads are fluid.threads
-
-add_executable(cgrid cgrid.cpp)
-target_link_libraries(cgrid PRIVATE cosim_grid cosim_common)
 
 if(COSIM_BUILD_TESTS)
   add_executable(grid_tests
