@@ -109,8 +109,8 @@ class ImplicitFluid : public FluidScheme {
   LoadsExtrapolation extrapolation_;
   std::unique_ptr<Acceleration> acceleration_;
   std::unique_ptr<IterationRecord> record_;
-  long last_iterations_ = 0;    // of the last closed window
-  double last_residual_ = 0.0;  // [Pa] RMS of its last residual
+  long last_iterations_ = 0;      // of the last closed window
+  double last_residual_ = 0.0;    // [Pa] RMS of its last residual
   std::vector<double> accepted_;  // [Pa] the iterate this window accepted (the structure's loads)
 };
 

@@ -24,11 +24,12 @@ int main(int argc, char** argv) {
   using namespace cosim::grid;
   std::string shapes_file, case_file, out_file;
   std::vector<std::string> overrides;
-  CLI::App app{"Builds the fluid's C-grid for every frame of a shape sequence and reports its quality.\n"
-               "Grid settings come from the case file's fluid.grid section (defaults otherwise); the payload\n"
-               "position, when the shapes file has one, moves the far field. Exit status: 0, 1 a folded cell,\n"
-               "2 bad usage or input.",
-               "cgrid"};
+  CLI::App app{
+      "Builds the fluid's C-grid for every frame of a shape sequence and reports its quality.\n"
+      "Grid settings come from the case file's fluid.grid section (defaults otherwise); the payload\n"
+      "position, when the shapes file has one, moves the far field. Exit status: 0, 1 a folded cell,\n"
+      "2 bad usage or input.",
+      "cgrid"};
   app.add_option("SHAPES.h5", shapes_file, "the shape sequence (the prescribed-shape stub's format)")->required();
   app.add_option("--case", case_file, "the case file whose fluid.grid section sets the grid")->type_name("CASE.json");
   app.add_option("--set", overrides, "override a grid setting (fluid.grid.KEY=VALUE), in the key's unit")

@@ -27,9 +27,10 @@ int main(int argc, char** argv) {
   std::string file;
   double body_speed = 0.0, diameter = 0.0;
   std::vector<double> cd_args, ls_args, drag_args, through_args;
-  CLI::App app{"Prints a sphere run's last drag coefficient and recirculation length; with --check-* exits 1\n"
-               "when a value is outside REF (1 +- REL_TOL).",
-               "sphere_wake"};
+  CLI::App app{
+      "Prints a sphere run's last drag coefficient and recirculation length; with --check-* exits 1\n"
+      "when a value is outside REF (1 +- REL_TOL).",
+      "sphere_wake"};
   app.add_option("FLUID_H5", file, "the run's fluid.h5")->required();
   app.add_option("BODY_SPEED_M_S", body_speed, "the body's speed [m/s] (it descends along -y)")->required();
   app.add_option("DIAMETER_M", diameter, "the body's diameter D [m]")->required();
