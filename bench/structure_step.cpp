@@ -1,8 +1,9 @@
 // Benchmark: the half-scale C-9 MSD structure (25 canopy nodes, 15 line nodes,
 // 160 first-order ODEs) driven as the implicit coupling of the C-9 case drives
-// it, for each integrator: CVODE as the case ran it before (tolerances 1e-8,
-// restarted at every checkpoint) and the fixed-step DIRKs at several substep
-// counts. Issue 14 target: <= 50 us per coupling iteration.
+// it, for each integrator: CVODE (tolerances 1e-8, restarted at every
+// checkpoint) and the fixed-step DIRKs at several substep counts. The target
+// is <= 50 us per coupling iteration, so that the structure is a small part
+// of a coupled step.
 //
 // Each coupling step of dt = 1e-3 s (the C-9's mean step is 1.06e-3 s) is a
 // checkpoint and two coupling iterations (the C-9 takes 2.06 per step): a first
@@ -14,7 +15,7 @@
 // median and 90th percentile of the time of one coupling iteration, the RHS
 // evaluations and Jacobians per iteration, and the error at the end against a
 // CVODE reference at tolerances 1e-12 on the same (piecewise constant) loads.
-//   build/bin/structure_step_bench [steps = 300]
+//   build/bin/bench/structure_step_bench [steps = 300]
 #include "cosim/common/command_line.hpp"
 #include "cosim/structure/cvode_integrator.hpp"
 #include "cosim/structure/fixed_step_integrator.hpp"

@@ -28,8 +28,8 @@ FluidSettings parse_fluid_settings(const Config& c, ParticipantAir& air) {
   s.geometry = c.string_or("geometry", "axisymmetric", {"axisymmetric", "planar"}) == "planar" ? Geometry::Planar
                                                                                                : Geometry::Axisymmetric;
   s.flow.density = air.density(c, "density_kg_per_m3");
-  // Without an "air" section and the fluid's own key, the fluid's long-standing
-  // 1.5e-5 m^2/s (not the standard sea level's 1.4607e-5), so old cases run as before.
+  // Without an "air" section and the fluid's own key, the fluid's default
+  // 1.5e-5 m^2/s (not the standard sea level's 1.4607e-5), the value of the cases in configs/.
   s.flow.kinematic_viscosity = air.kinematic_viscosity(c, "kinematic_viscosity_m2_per_s", 1.5e-5);
   s.flow.max_speed = c.real_or("max_speed_m_per_s", defaults.flow.max_speed, Bounds::positive());
   s.flow.predictor =

@@ -1,6 +1,6 @@
 // Gauss gradients and the Barth–Jespersen limiter, see gradients.hpp. The
 // velocity components share one pass over the faces (K = 2): same geometry,
-// same sums per field as K = 1, so either gives the same bits.
+// same sums per field as K = 1, so both give identical gradients.
 #include "cosim/flow/gradients.hpp"
 
 #include <algorithm>

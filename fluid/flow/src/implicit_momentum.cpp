@@ -140,7 +140,7 @@ ImplicitSolveReport ImplicitMomentum::solve(const std::vector<double>& ru, const
   // Symmetric line sweeps (i forward, then backward): a first-order upwind
   // operator is solved exactly by one sweep along the flow, and the flow
   // around the canopy runs both ways in i. The components go on two threads
-  // when there are two: the same sweeps, the same bits, and both stop at the
+  // when there are two: the same sweeps, identical results, and both stop at the
   // same sweep (the test takes the largest change and size of either, and a
   // maximum does not depend on the order it is taken in).
   std::array<double, 2> sweep_u{}, sweep_v{};

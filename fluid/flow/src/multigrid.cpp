@@ -16,7 +16,7 @@ namespace cosim::flow {
 // The loops below marked `omp for` are shared out among the threads of the
 // V-cycle's parallel region (precondition()) or of the CG's (solve_cg());
 // called outside one they run serially. Each iteration writes its own cells
-// and sums in the serial order, so a V-cycle gives the same bits on any
+// and sums in the serial order, so a V-cycle's result does not depend on the
 // number of threads; only the CG's dot products (dot()) sum in another order
 // on more than one thread.
 
@@ -277,7 +277,7 @@ void Multigrid::factor_lines(Level& L) {
   if (line < ni) factor_ratio<1>(nj, {eta_line(line)});
   // xi lines: all of them row by row (each row one vector loop), their
   // factors in the cells' order i * nj + j; each line's arithmetic is
-  // factor_ratio's (the same bits).
+  // factor_ratio's (identical factors).
   for (int i = 0; i < ni; ++i) {
     const double* west = L.axi.data() + i * nj;
     const double* east = west + nj;
@@ -321,7 +321,7 @@ void Multigrid::line_j(Level& L, int i) {
 // Each line's right-hand sides go first into its own x, one vector loop per
 // line (its xi neighbours are the other colour); then the K elimination
 // chains run side by side, overlapping instead of waiting on each other.
-// Each line's arithmetic is line_j's (the same bits). An eta line's cells,
+// Each line's arithmetic is line_j's (identical results). An eta line's cells,
 // its xi faces and its factors share the index i * nj + j.
 template <int K>
 void Multigrid::line_j_group(Level& L, int first) {
@@ -380,7 +380,7 @@ void Multigrid::line_i(Level& L, int j) {
 // nj - 1) swept together row by row. A row's cells of these lines are
 // independent (their eta neighbours are the other colour), so each row is
 // one vector loop, and the eliminations run down the rows side by side.
-// Each cell's arithmetic is line_i's (the same bits). Cell (i, j) is
+// Each cell's arithmetic is line_i's (identical results). Cell (i, j) is
 // i * nj + j, its eta faces i * (nj + 1) + j and + 1.
 template <bool Links>
 static void xi_rows(Multigrid::Level& L, int first, int last) {

@@ -1,8 +1,8 @@
 // The kernels on several threads (cosim/common/threads.hpp, fluid.threads): the
-// multigrid V-cycle and operator and the implicit predictor's sweeps give the
-// same bits on 2 and 3 threads as on 1; the CG, whose dot products sum in
-// blocks on more than one thread, agrees within its tolerance and gives the
-// same bits on 2 and 3 threads.
+// multigrid V-cycle and operator and the implicit predictor's sweeps give
+// bit-identical results on 2 and 3 threads and on 1; the CG, whose dot products
+// sum in blocks on more than one thread, agrees within its tolerance and is
+// bit-identical between 2 and 3 threads.
 #include "cosim/common/threads.hpp"
 #include "cosim/flow/ale_solver.hpp"
 #include "cosim/flow/implicit_momentum.hpp"

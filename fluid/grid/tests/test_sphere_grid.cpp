@@ -1,4 +1,4 @@
-// Issue 4: a sphere surface gives a valid, near-orthogonal grid; first-cell
+// A sphere surface gives a valid, near-orthogonal grid; first-cell
 // spacing within 5% of the requested value; wall angle within 5 degrees of 90.
 #include "cosim/grid/c_grid.hpp"
 #include "cosim/grid/quality.hpp"

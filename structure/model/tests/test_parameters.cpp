@@ -141,7 +141,7 @@ TEST(Parameters, IntegratorKeysBelongToTheirMethod) {
   EXPECT_EQ(p.integrator.method, IntegratorSettings::Method::rk2);
   EXPECT_EQ(p.integrator.max_substep, 2.5e-5);  // the default
   EXPECT_EQ(fixed_step_settings(MsdModel(p)).table, FixedStepSettings::Table::rk2);
-  // An old case without the key: CVODE, as before.
+  // A case without the key: CVODE.
   nlohmann::json old = c9_section();
   nlohmann::json old_doc{{"structure", old}};
   const Config oc = Config::from_json(old_doc);

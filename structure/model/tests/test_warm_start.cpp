@@ -64,7 +64,7 @@ TEST(BulgeAngleWarmStart, SameArgumentsGiveTheSameRatesWhateverCameBefore) {
   for (std::size_t i = 0; i < first.size(); ++i) ASSERT_EQ(again[i], first[i]) << "component " << i;
   EXPECT_EQ(roots_again.psi, roots_first.psi);
 
-  // A model that never evaluated anything gives the same bits.
+  // A model that never evaluated anything gives an identical result.
   MsdModel other(c9::c9_parameters());
   other.set_pressure(s.dp);
   BulgeAngleWarmStart roots_fresh = start;

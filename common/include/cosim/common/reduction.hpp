@@ -4,8 +4,8 @@
 // compiler may not reorder it (that would change the rounding), so it runs at
 // one addition per floating-point latency. Here lane l sums the terms
 // k = l (mod kDotLanes) and the lanes are added pairwise at the end: the
-// additions of different lanes overlap, the order is fixed by n alone (the
-// same bits on every run and machine of the same build), and the rounding
+// additions of different lanes overlap, the order is fixed by n alone (so a
+// given binary sums identically on every run and machine), and the rounding
 // error is that of a sum of n / kDotLanes terms.
 #pragma once
 

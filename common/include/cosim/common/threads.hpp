@@ -1,6 +1,6 @@
 // The threads of a participant's compute kernels (OpenMP), one setting per
-// process. A kernel that runs on several threads either gives the same bits
-// as on one (a loop whose iterations are independent) or, where the order of
+// process. A kernel that runs on several threads either gives results
+// identical to one thread's (a loop whose iterations are independent) or, where the order of
 // a sum or of a Gauss–Seidel sweep had to change, results that agree within
 // the solver's tolerance; such kernels use the one-thread order when the
 // setting is 1, so that a run with one thread is bit for bit a serial one.

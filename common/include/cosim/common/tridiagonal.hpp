@@ -160,7 +160,7 @@ struct RatioFactors {
 // The ratio form's factors of rows 0..n-1 of K independent systems, for many
 // right-hand sides: per row 1 / beta_j, l_j / beta_j and g_j (l[0] multiplies
 // a zero: the first row's pivot is d_0). The systems go row by row together:
-// each one's arithmetic is what it is alone (the same bits), and their chains
+// each one's arithmetic is what it is alone (identical results), and their chains
 // of divisions overlap instead of waiting on each other.
 template <int K>
 inline void factor_ratio(int n, const std::array<RatioFactors, K>& systems) {

@@ -36,7 +36,7 @@ class ImplicitMomentum {
   void assemble(const FvMesh& mesh, const Viscosity& nu, double dt, const std::vector<double>& relative_flux);
   // Solves for both velocity increments; ru, rv are the right-hand sides
   // [m^4/s per radian], du, dv start from zero. The two components on two
-  // threads when compute_threads() > 1 (cosim/common/threads.hpp), with the same bits.
+  // threads when compute_threads() > 1 (cosim/common/threads.hpp), with results identical to one thread's.
   ImplicitSolveReport solve(const std::vector<double>& ru, const std::vector<double>& rv, std::vector<double>& du,
                             std::vector<double>& dv, double tolerance, int max_sweeps) const;
 

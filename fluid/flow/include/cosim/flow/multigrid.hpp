@@ -38,7 +38,7 @@ class Multigrid {
   void set_operator(const FvMesh& mesh, const std::vector<PressureLink>& links = {},
                     bool links_in_preconditioner = true);
   // Runs on compute_threads() threads (cosim/common/threads.hpp): the V-cycle and the
-  // operator give the same bits on any number; the dot products sum in fixed
+  // operator give identical results on any number; the dot products sum in fixed
   // blocks on more than one, so the CG's iterates then differ in rounding only.
   PressureSolveReport solve_cg(const std::vector<double>& b, std::vector<double>& x, double reference, double tolerance,
                                int max_iterations);

@@ -2,8 +2,8 @@
 // molecular value alone (laminar), or, with a turbulence model
 // (cosim/physics/spalart_allmaras.hpp), the effective nu + nu_t at each face
 // (the viscous fluxes) and each cell (the axisymmetric hoop stress). A double
-// converts to the molecular form, so laminar callers pass nu as before and
-// compute with the very same numbers.
+// converts to the molecular form, so laminar callers pass a scalar nu and
+// compute exactly as with a uniform viscosity.
 #pragma once
 
 #include <vector>
