@@ -95,7 +95,8 @@ TEST(BulgeAngleWarmStart, TheStartMovesTheRatesOnlyWithinTheNewtonTolerance) {
   BulgeAngleWarmStart from_off = from_cold;
   for (int k = 1; k < model.canopy_nodes(); ++k) from_off.psi[k] *= 1.01;
   model.rhs(0.0, s.y.data(), warm.data(), from_off);
-  for (int k = 1; k < model.canopy_nodes(); ++k) EXPECT_NEAR(from_off.psi[k], from_cold.psi[k], 1e-11 * from_cold.psi[k]);
+  for (int k = 1; k < model.canopy_nodes(); ++k)
+    EXPECT_NEAR(from_off.psi[k], from_cold.psi[k], 1e-11 * from_cold.psi[k]);
   double scale = 0.0;
   for (double v : cold) scale = std::max(scale, std::abs(v));
   for (std::size_t i = 0; i < cold.size(); ++i) EXPECT_NEAR(warm[i], cold[i], 1e-10 * scale) << "component " << i;
