@@ -157,10 +157,9 @@ class AleFlowSolver {
   const std::vector<double>& grid_flux() const { return state_.grid_flux; }
   const PorousBaffle::State& porous_state() const { return state_.porous; }
   // The Spalart–Allmaras variable and the eddy viscosity nu_t by cell [m^2/s]
-  // (empty when laminar), and the cells' distance to the walls [m].
+  // (empty when laminar).
   const std::vector<double>& nu_tilde() const { return state_.nu_tilde; }
   std::vector<double> eddy_viscosity() const;
-  const std::vector<double>& wall_distance() const { return turbulence_.distance(); }
   const FlowProperties& properties() const { return props_; }
   // Pressure at the faces of a boundary side, extrapolated linearly from the cells [Pa].
   std::vector<double> boundary_pressure(Side side) const;

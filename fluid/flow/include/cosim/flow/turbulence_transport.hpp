@@ -49,7 +49,6 @@ struct TurbulenceReport {
 class SaTransport {
  public:
   explicit SaTransport(const TurbulenceSettings& settings = {}) : settings_(settings) {}
-  const TurbulenceSettings& settings() const { return settings_; }
 
   // The distance of every cell centre to the walls (the grid's Wall sides,
   // both surfaces of a thin shell), after each grid motion [m].
