@@ -208,7 +208,7 @@ CaseSummary validate_case(const Config& root) {
   c.run = RunSettings::parse(root.section("run"));
   ParticipantAir air(CaseAir::parse(root));  // checked here too, so that its errors come first
   c.coupling = CouplingSettings::parse(root.optional_section("coupling"), air);
-  if (c.coupling.transport == "tcp" && c.coupling.endpoint == "auto") {
+  if (c.coupling.transport == Transport::Tcp && c.coupling.endpoint == "auto") {
     try {
       (void)free_tcp_port(c.coupling.host);
     } catch (const std::exception&) {
@@ -301,7 +301,7 @@ std::string checkpoint_to_continue(const std::string& run_dir, const Config& roo
 int launch(const CaseSummary& c, const LaunchOptions& o) {
   std::string endpoint = c.coupling.endpoint;
   if (endpoint == "auto")
-    endpoint = c.coupling.transport == "ipc"
+    endpoint = c.coupling.transport == Transport::Ipc
                    ? "ipc://" + o.scratch_dir + "/coupling"
                    : "tcp://" + c.coupling.host + ":" + std::to_string(free_tcp_port(c.coupling.host));
   const std::string progress_endpoint = "ipc://" + o.scratch_dir + "/progress";
@@ -358,7 +358,7 @@ int launch(const CaseSummary& c, const LaunchOptions& o) {
   // peer's solver or another job needs (docs/fluid.md, "Threads"). The user's own
   // OMP_WAIT_POLICY is inherited.
   if (!std::getenv("OMP_WAIT_POLICY")) fluid_env["OMP_WAIT_POLICY"] = structure_env["OMP_WAIT_POLICY"] = "passive";
-  const bool curve = c.coupling.transport == "tcp" && c.coupling.curve;
+  const bool curve = c.coupling.transport == Transport::Tcp && c.coupling.curve;
   if (curve) {
     if (!zmq_has("curve")) throw std::runtime_error("coupling.curve: this libzmq has no CURVE support (set it false)");
     char fluid_public[41], fluid_secret[41], structure_public[41], structure_secret[41];

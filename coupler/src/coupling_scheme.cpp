@@ -8,12 +8,12 @@ void StructureScheme::repeat(Participant& link, StructureAdapter&, const proto::
 }
 
 std::unique_ptr<FluidScheme> make_fluid_scheme(const CouplingSettings& c) {
-  return c.scheme == "implicit" ? make_implicit_fluid_scheme(c.implicit) : make_explicit_fluid_scheme();
+  return c.scheme == SchemeKind::Implicit ? make_implicit_fluid_scheme(c.implicit) : make_explicit_fluid_scheme();
 }
 
 std::unique_ptr<StructureScheme> make_structure_scheme(const CouplingSettings& c, std::size_t n) {
-  return c.scheme == "implicit" ? make_implicit_structure_scheme(c.implicit)
-                                : make_explicit_structure_scheme(c.added_mass, n);
+  return c.scheme == SchemeKind::Implicit ? make_implicit_structure_scheme(c.implicit)
+                                          : make_explicit_structure_scheme(c.added_mass, n);
 }
 
 }  // namespace cosim

@@ -5,11 +5,42 @@
 #include <sys/socket.h>
 #include <sys/un.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
+#include <utility>
+#include <vector>
 
 namespace cosim {
 namespace {
+
+// A case-file spelling and the value it stands for.
+template <class E>
+using Spellings = std::vector<std::pair<const char*, E>>;
+
+constexpr std::array<std::pair<const char*, SchemeKind>, 2> kSchemes{
+    {{"explicit", SchemeKind::Explicit}, {"implicit", SchemeKind::Implicit}}};
+constexpr std::array<std::pair<const char*, Transport>, 2> kTransports{
+    {{"ipc", Transport::Ipc}, {"tcp", Transport::Tcp}}};
+
+template <class Table, class E>
+const char* spelling_of(const Table& table, E value) {
+  for (const auto& [name, v] : table)
+    if (v == value) return name;
+  return "?";
+}
+
+// The value of c[key], one of `table`'s spellings (fallback when absent); an
+// error naming the key and the accepted spellings otherwise (Config::string_or).
+template <class E, class Table>
+E choice(const Config& c, const std::string& key, E fallback, const Table& table) {
+  std::vector<std::string> accepted;
+  for (const auto& entry : table) accepted.emplace_back(entry.first);
+  const std::string chosen = c.string_or(key, spelling_of(table, fallback), accepted);
+  for (const auto& [name, value] : table)
+    if (chosen == name) return value;
+  throw c.error(key, "'" + chosen + "' has no value");  // unreachable: string_or checked it
+}
 
 bool is_ipv4_address(const std::string& host) {
   in_addr address{};
@@ -28,9 +59,9 @@ bool resolves(const std::string& host) {
 // A ZeroMQ endpoint both sides can use: the fluid binds it, the structure
 // connects to it. Checked here so that a typo is a case-file error, not a
 // lost peer at run time.
-void check_endpoint(const Config& c, const std::string& endpoint, const std::string& transport) {
-  const std::string rest = endpoint.substr(transport.size() + 3);
-  if (transport == "tcp") {
+void check_endpoint(const Config& c, const std::string& endpoint, Transport transport) {
+  const std::string rest = endpoint.substr(std::string(to_string(transport)).size() + 3);
+  if (transport == Transport::Tcp) {
     const auto colon = rest.rfind(':');
     const std::string host = colon == std::string::npos ? rest : rest.substr(0, colon);
     const std::string port = colon == std::string::npos ? "" : rest.substr(colon + 1);
@@ -61,18 +92,24 @@ ImplicitSettings parse_implicit(const Config& c) {
   s.min_iterations = static_cast<int>(c.integer_or("min_iterations", s.min_iterations, 1, s.max_iterations));
   s.relative_tolerance = c.real_or("relative_tolerance", s.relative_tolerance, Bounds::non_negative());
   s.absolute_tolerance = c.real_or("absolute_tolerance_pa", s.absolute_tolerance, Bounds::non_negative());
-  s.stop_at_max = c.string_or("on_max_iterations", "stop", {"stop", "warn"}) == "stop";
+  s.stop_at_max = choice(c, "on_max_iterations", true, Spellings<bool>{{"stop", true}, {"warn", false}});
   s.extrapolation_order = static_cast<int>(c.integer_or("extrapolation_order", s.extrapolation_order, 0, 2));
   s.extrapolate_from_accepted =
-      c.string_or("extrapolation_base", "fluid_loads", {"fluid_loads", "accepted_loads"}) == "accepted_loads";
-  const std::string profile = c.string_or("load_interpolation", "constant", {"constant", "linear", "blend"});
-  s.linear_loads = profile == "linear";
-  if (profile == "blend") s.end_load_weight = c.real_or("load_blend_weight", 0.5, Bounds::closed(0.5, 1.0));
+      choice(c, "extrapolation_base", false, Spellings<bool>{{"fluid_loads", false}, {"accepted_loads", true}});
+  enum class Profile { Constant, Linear, Blend };
+  const Spellings<Profile> profiles{
+      {"constant", Profile::Constant}, {"linear", Profile::Linear}, {"blend", Profile::Blend}};
+  const Profile profile = choice(c, "load_interpolation", Profile::Constant, profiles);
+  s.linear_loads = profile == Profile::Linear;
+  if (profile == Profile::Blend) s.end_load_weight = c.real_or("load_blend_weight", 0.5, Bounds::closed(0.5, 1.0));
   else if (c.has("load_blend_weight"))
-    throw c.error("load_blend_weight", "is used only with load_interpolation \"blend\" (this case has \"" + profile +
-                                           "\")");
+    throw c.error("load_blend_weight", std::string("is used only with load_interpolation \"blend\" (this case has \"") +
+                                           spelling_of(profiles, profile) + "\")");
   Config a = c.optional_section("acceleration");
-  s.acceleration.type = a.string_or("type", s.acceleration.type, {"constant", "aitken", "iqn-ils"});
+  s.acceleration.type = choice(a, "type", s.acceleration.type,
+                               Spellings<AccelerationType>{{"constant", AccelerationType::Constant},
+                                                           {"aitken", AccelerationType::Aitken},
+                                                           {"iqn-ils", AccelerationType::IqnIls}});
   s.acceleration.relaxation = a.real_or("relaxation", s.acceleration.relaxation, {0.0, 2.0, true, false});
   s.acceleration.reuse_steps = static_cast<int>(a.integer_or("reuse_steps", s.acceleration.reuse_steps, 0, 1000));
   s.acceleration.filter_epsilon = a.real_or("filter_epsilon", s.acceleration.filter_epsilon, {0.0, 1.0, true, true});
@@ -113,14 +150,24 @@ void parse_spin_wait(const Config& c, CouplingSettings& s) {
 
 }  // namespace
 
+const char* to_string(SchemeKind scheme) { return spelling_of(kSchemes, scheme); }
+const char* to_string(Transport transport) { return spelling_of(kTransports, transport); }
+
+std::optional<SchemeKind> scheme_kind_of(const std::string& name) {
+  for (const auto& [spelling, scheme] : kSchemes)
+    if (name == spelling) return scheme;
+  return std::nullopt;
+}
+
 CouplingSettings CouplingSettings::parse(const Config& c, ParticipantAir& air) {
   CouplingSettings s;
-  s.scheme = c.string_or("scheme", s.scheme, {"explicit", "implicit"});
-  s.transport = c.string_or("transport", s.transport, {"ipc", "tcp"});
+  s.scheme = choice(c, "scheme", s.scheme, kSchemes);
+  s.transport = choice(c, "transport", s.transport, kTransports);
+  const std::string transport = to_string(s.transport);
   s.endpoint = c.string_or("endpoint", s.endpoint);
-  if (s.endpoint != "auto" && s.endpoint.rfind(s.transport + "://", 0) != 0)
-    throw c.error("endpoint", "'" + s.endpoint + "' does not match coupling.transport '" + s.transport +
-                                  "' (expected auto or " + s.transport + "://...)");
+  if (s.endpoint != "auto" && s.endpoint.rfind(transport + "://", 0) != 0)
+    throw c.error("endpoint", "'" + s.endpoint + "' does not match coupling.transport '" + transport +
+                                  "' (expected auto or " + transport + "://...)");
   if (s.endpoint != "auto") check_endpoint(c, s.endpoint, s.transport);
   s.host = c.string_or("host", s.host);
   if (!is_ipv4_address(s.host))
@@ -136,7 +183,7 @@ CouplingSettings CouplingSettings::parse(const Config& c, ParticipantAir& air) {
   // case switches scheme with one --set coupling.scheme=....
   s.implicit = parse_implicit(c.optional_section("implicit"));
   if (c.has("added_mass")) {
-    if (s.scheme != "explicit") throw c.error("added_mass", "applies only with coupling.scheme \"explicit\"");
+    if (s.scheme != SchemeKind::Explicit) throw c.error("added_mass", "applies only with coupling.scheme \"explicit\"");
     s.added_mass = parse_added_mass(c.section("added_mass"), air);
   }
   return s;

@@ -56,7 +56,7 @@ EngineSummary run_fluid_side(const EngineContext& c, FluidAdapter& solver) {
   const InterfaceState saved = state;
 
   coupling_clock.start();
-  const std::size_t n = static_cast<std::size_t>(link.handshake(0, scheme->name(), resume ? w.step : -1));
+  const std::size_t n = static_cast<std::size_t>(link.handshake(0, c.coupling.scheme, resume ? w.step : -1));
   state = state_from_message(link.receive_step({MessageType::State}, w.step, w.t, 0.0));
   coupling_clock.stop();
   if (resume) {

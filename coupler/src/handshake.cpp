@@ -14,15 +14,15 @@ using proto::ErrorCode;
 using proto::Message;
 using proto::MessageType;
 
-long Participant::handshake(long interface_size, const std::string& scheme, long restart_step) {
+long Participant::handshake(long interface_size, SchemeKind scheme, long restart_step) {
   const std::string own_role = to_string(options_.role);
   const std::string peer_role = options_.role == Role::Fluid ? "structure" : "fluid";
-  const int needed = scheme == "explicit" ? 1 : 2;
+  const int needed = scheme == SchemeKind::Explicit ? 1 : 2;
   if (options_.role == Role::Structure) {
     version_ = needed;
     Message hello;
     hello.type = MessageType::Hello;
-    hello.scheme = scheme;
+    hello.scheme = to_string(scheme);
     hello.role = own_role;
     hello.token = options_.token;
     hello.name = options_.name;
@@ -60,11 +60,12 @@ long Participant::handshake(long interface_size, const std::string& scheme, long
     peer_name_ = hello.name;
     if (hello.token != options_.token) reject(ErrorCode::BadToken, "wrong run token from '" + hello.name + "'");
     if (hello.role != peer_role) reject(ErrorCode::RoleMismatch, "peer claims role '" + hello.role + "'");
-    std::string peer_scheme = hello.version >= 2 ? hello.scheme : "explicit";
-    if (peer_scheme != scheme)
+    const std::string peer_scheme = hello.version >= 2 ? hello.scheme : to_string(SchemeKind::Explicit);
+    if (scheme_kind_of(peer_scheme) != scheme)
       reject(hello.version < needed ? ErrorCode::VersionMismatch : ErrorCode::SchemeMismatch,
-             "this side couples with the " + scheme + " scheme (protocol version " + std::to_string(needed) +
-                 "), the structure offered " + peer_scheme + " (version " + std::to_string(hello.version) + ")");
+             "this side couples with the " + std::string(to_string(scheme)) + " scheme (protocol version " +
+                 std::to_string(needed) + "), the structure offered " + peer_scheme + " (version " +
+                 std::to_string(hello.version) + ")");
     if (hello.count < 2 || (interface_size > 0 && hello.count != interface_size))
       reject(ErrorCode::SizeMismatch,
              "interface of " + std::to_string(hello.count) + " nodes" +
@@ -82,7 +83,7 @@ long Participant::handshake(long interface_size, const std::string& scheme, long
     accept.role = own_role;
     accept.name = options_.name;
     accept.count = size_;
-    accept.scheme = scheme;
+    accept.scheme = to_string(scheme);
     send(accept);
   }
   connected_ = true;

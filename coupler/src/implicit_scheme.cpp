@@ -11,6 +11,7 @@
 #include "cosim/coupler/acceleration.hpp"
 #include "cosim/coupler/convergence_measure.hpp"
 #include "cosim/coupler/extrapolation.hpp"
+#include "cosim/coupler/interface_messages.hpp"
 #include "cosim/coupler/load_interpolation.hpp"
 #include "coupling_records.hpp"
 
@@ -52,9 +53,9 @@ class ImplicitFluid : public FluidScheme {
 
   void stamp_loads(Message& loads, const TimeWindow& w) const override {
     loads.iteration = w.iteration;
-    loads.decision = w.iteration == 0 ? "CONVERGED" : "CONTINUE";
+    set_decision(loads, w.iteration == 0 ? Decision::Converged : Decision::Continue);
   }
-  void stamp_bye(Message& bye) const override { bye.decision = "CONVERGED"; }
+  void stamp_bye(Message& bye) const override { set_decision(bye, Decision::Converged); }
 
   void check_reply(Participant& link, const Message& reply, const TimeWindow& w) const override {
     if (reply.iteration.value_or(-1) != w.iteration)
@@ -99,8 +100,9 @@ class ImplicitFluid : public FluidScheme {
 
   void finish() const override {
     if (acceleration_->restarts() > 0)
-      log::info("implicit coupling: " + settings_.acceleration.type + " discarded its secant model " +
-                std::to_string(acceleration_->restarts()) + " times (an iterate's residual grew tenfold)");
+      log::info(std::string("implicit coupling: ") + to_string(settings_.acceleration.type) +
+                " discarded its secant model " + std::to_string(acceleration_->restarts()) +
+                " times (an iterate's residual grew tenfold)");
   }
 
  private:
@@ -120,11 +122,11 @@ class ImplicitStructure : public StructureScheme {
   const char* name() const override { return "implicit"; }
   void create_records(Recorder& recorder) override { record_ = std::make_unique<IterationRecord>(recorder); }
   // CONVERGED: the last STATE stands.
-  bool closes_window(const Message& next) const override { return next.decision == "CONVERGED"; }
+  bool closes_window(const Message& next) const override { return decision_of(next) == Decision::Converged; }
   long iteration_of(const Message& loads) const override { return loads.iteration.value_or(-1); }
 
   void check_open(Participant& link, const Message& loads) const override {
-    if (iteration_of(loads) != 0 || loads.decision != "CONVERGED")
+    if (iteration_of(loads) != 0 || decision_of(loads) != Decision::Converged)
       link.fail(ErrorCode::BadMessage, describe(loads) + " starts a step: needs iteration 0 and decision CONVERGED");
   }
 
@@ -135,9 +137,9 @@ class ImplicitStructure : public StructureScheme {
 
   void repeat(Participant& link, StructureAdapter& solver, const Message& loads, const TimeWindow& w) override {
     const long k = iteration_of(loads);
-    if (k != w.iteration + 1 || loads.decision != "CONTINUE")
+    if (k != w.iteration + 1 || decision_of(loads) != Decision::Continue)
       link.fail(ErrorCode::StepMismatch, describe(loads) + " has iteration " + std::to_string(k) + " (" +
-                                             loads.decision + "), expected iteration " +
+                                             to_string(decision_of(loads)) + "), expected iteration " +
                                              std::to_string(w.iteration + 1) + " (CONTINUE)");
     if (!same_time(loads.dt, w.dt)) link.fail(ErrorCode::TimeMismatch, describe(loads) + " changes dt within the step");
     solver.restore_checkpoint();

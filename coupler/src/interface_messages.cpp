@@ -47,4 +47,25 @@ Message loads_message(MessageType type, long step, double t, double dt, const st
 
 InterfaceLoads loads_from_message(const Message& m) { return InterfaceLoads{m.array("dp")}; }
 
+const char* to_string(Decision d) {
+  switch (d) {
+    case Decision::Continue:
+      return "CONTINUE";
+    case Decision::Converged:
+      return "CONVERGED";
+    case Decision::None:
+      break;
+  }
+  return "";
+}
+
+// The codec admits only the two spellings (proto/src/codec.cpp).
+Decision decision_of(const proto::Message& m) {
+  if (m.decision == to_string(Decision::Converged)) return Decision::Converged;
+  if (m.decision == to_string(Decision::Continue)) return Decision::Continue;
+  return Decision::None;
+}
+
+void set_decision(proto::Message& m, Decision d) { m.decision = to_string(d); }
+
 }  // namespace cosim

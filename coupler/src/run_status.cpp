@@ -11,7 +11,7 @@ std::string RunStatus::summary_line() const {
   std::ostringstream line;
   line << summary.steps << " steps to t = " << summary.t_end << " s; wall time in solver " << summary.wall_solver
        << " s, in coupling " << summary.wall_coupling << " s";
-  if (scheme == "implicit" && summary.steps > 0)
+  if (scheme == SchemeKind::Implicit && summary.steps > 0)
     line << "; " << summary.iterations << " coupling iterations (" << double(summary.iterations) / double(summary.steps)
          << " per step)";
   line << "; other " << wall_other() << " s of " << wall_total << " s";
@@ -23,7 +23,7 @@ nlohmann::json RunStatus::to_json() const {
   if (outcome != "done") {
     s["error"] = {{"code", error_code}, {"text", error_text}, {"caused_by_peer", caused_by_peer}};
   } else {
-    s["scheme"] = scheme;
+    s["scheme"] = to_string(scheme);
     s["steps"] = summary.steps;
     s["t_end"] = summary.t_end;
     s["iterations"] = summary.iterations;
@@ -49,7 +49,7 @@ std::optional<RunStatus> RunStatus::from_json(const nlohmann::json& message) {
     r.error_text = s["error"].value("text", "");
     r.caused_by_peer = s["error"].value("caused_by_peer", false);
   }
-  r.scheme = s.value("scheme", "");
+  r.scheme = scheme_kind_of(s.value("scheme", "")).value_or(SchemeKind::Explicit);
   r.summary.steps = s.value("steps", 0L);
   r.summary.t_end = s.value("t_end", 0.0);
   r.summary.iterations = s.value("iterations", 0L);

@@ -82,7 +82,7 @@ EngineSummary run_structure_side(const EngineContext& c, StructureAdapter& solve
   }
 
   coupling_clock.start();
-  link.handshake(static_cast<long>(n), scheme->name(), resume ? w.step : -1);
+  link.handshake(static_cast<long>(n), c.coupling.scheme, resume ? w.step : -1);
   InterfaceRecord record(c.recorder, n);
   scheme->create_records(c.recorder);
   link.send(state_message(w.step, w.t, 0.0, state));

@@ -8,6 +8,7 @@
 #include <iostream>
 
 using cosim::AccelerationSettings;
+using cosim::AccelerationType;
 
 namespace {
 
@@ -20,7 +21,7 @@ struct Linear {
   Eigen::VectorXd fixed_point() const { return (Eigen::MatrixXd::Identity(A.rows(), A.cols()) - A).lu().solve(b); }
 };
 
-int iterations_to_converge(const std::string& type, const Linear& h, double omega, int max = 200) {
+int iterations_to_converge(AccelerationType type, const Linear& h, double omega, int max = 200) {
   AccelerationSettings s;
   s.type = type;
   s.relaxation = omega;
@@ -29,7 +30,7 @@ int iterations_to_converge(const std::string& type, const Linear& h, double omeg
   for (int k = 1; k <= max; ++k) {
     Eigen::VectorXd xt = h(x);
     if ((xt - x).norm() <= 1e-10 * exact.norm()) {
-      EXPECT_LT((xt - exact).norm(), 1e-8 * exact.norm()) << type;
+      EXPECT_LT((xt - exact).norm(), 1e-8 * exact.norm()) << cosim::to_string(type);
       return k;
     }
     x = acc->next(x, xt);
@@ -53,13 +54,13 @@ Linear added_mass_like(int n, double ratio) {
 TEST(Acceleration, ConstantRelaxationConvergesWhenOmegaIsSmallEnough) {
   Linear h{Eigen::MatrixXd::Constant(1, 1, -10.0), Eigen::VectorXd::Constant(1, 3.0)};
   // x_{k+1} = x + omega (H x - x): contraction when |1 - 11 omega| < 1.
-  EXPECT_LT(iterations_to_converge("constant", h, 0.09), 200);
-  EXPECT_GT(iterations_to_converge("constant", h, 0.5), 200);
+  EXPECT_LT(iterations_to_converge(AccelerationType::Constant, h, 0.09), 200);
+  EXPECT_GT(iterations_to_converge(AccelerationType::Constant, h, 0.5), 200);
 }
 
 TEST(Acceleration, ConstantRelaxationOfOneHandsOnTheAnswerExactly) {
   AccelerationSettings s;
-  s.type = "constant";
+  s.type = AccelerationType::Constant;
   s.relaxation = 1.0;
   auto acc = cosim::make_acceleration(s);
   Eigen::VectorXd x(3), x_tilde(3);
@@ -72,13 +73,13 @@ TEST(Acceleration, ConstantRelaxationOfOneHandsOnTheAnswerExactly) {
 TEST(Acceleration, AitkenIsExactOnAScalarLinearProblem) {
   Linear h{Eigen::MatrixXd::Constant(1, 1, -100.0), Eigen::VectorXd::Constant(1, 3.0)};
   // The second Aitken factor is the secant: x_2 is the fixed point.
-  EXPECT_EQ(iterations_to_converge("aitken", h, 0.5), 3);
+  EXPECT_EQ(iterations_to_converge(AccelerationType::Aitken, h, 0.5), 3);
 }
 
 TEST(Acceleration, IqnIlsSolvesAnNDimensionalLinearProblemInAtMostNPlus2Iterations) {
   for (int n : {1, 3, 8}) {
     Linear h = added_mass_like(n, 100.0);
-    EXPECT_LE(iterations_to_converge("iqn-ils", h, 0.01), n + 2) << "n = " << n;
+    EXPECT_LE(iterations_to_converge(AccelerationType::IqnIls, h, 0.01), n + 2) << "n = " << n;
   }
 }
 
@@ -95,8 +96,8 @@ Linear spread_spectrum(int n, double largest) {
 
 TEST(Acceleration, IqnIlsBeatsAitkenOnACoupledAddedMassProblem) {
   Linear h = spread_spectrum(25, 100.0);
-  int aitken = iterations_to_converge("aitken", h, 0.01, 500);
-  int iqn = iterations_to_converge("iqn-ils", h, 0.01, 500);
+  int aitken = iterations_to_converge(AccelerationType::Aitken, h, 0.01, 500);
+  int iqn = iterations_to_converge(AccelerationType::IqnIls, h, 0.01, 500);
   std::cout << "iterations to 1e-10: Aitken " << aitken << ", IQN-ILS " << iqn << "\n";
   EXPECT_LT(iqn, aitken);
 }

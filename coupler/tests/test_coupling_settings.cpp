@@ -28,7 +28,7 @@ std::string error_path(const std::string& body) { return test_support::config_er
 
 TEST(CouplingSettings, ImplicitSectionIsReadWithTheExplicitSchemeToo) {
   CouplingSettings s = parse(R"({"scheme": "explicit", "implicit": {"acceleration": {"reuse_steps": 16}}})");
-  EXPECT_EQ(s.scheme, "explicit");
+  EXPECT_EQ(s.scheme, cosim::SchemeKind::Explicit);
   EXPECT_EQ(s.implicit.acceleration.reuse_steps, 16);
   EXPECT_EQ(error_path(R"({"scheme": "explicit", "implicit": {"acceleration": {"reuse_steps": -1}}})"),
             "coupling.implicit.acceleration.reuse_steps");
@@ -98,4 +98,45 @@ TEST(CouplingSettings, SpinWaitPerSide) {
   EXPECT_DOUBLE_EQ(parse(R"({"spin_wait_s": {"structure": 0.5}})").spin_wait_structure, 0.5);
   EXPECT_EQ(error_path(R"({"spin_wait_s": {"fluid": 1.5}})"), "coupling.spin_wait_s.fluid");
   EXPECT_EQ(error_path(R"({"spin_wait_s": {"structure": "long"}})"), "coupling.spin_wait_s.structure");
+}
+
+TEST(CouplingSettings, ChoicesAreParsedIntoTheirValues) {
+  const CouplingSettings defaults = parse("{}");
+  EXPECT_EQ(defaults.scheme, SchemeKind::Explicit);
+  EXPECT_EQ(defaults.transport, Transport::Ipc);
+  EXPECT_EQ(defaults.implicit.acceleration.type, AccelerationType::IqnIls);
+  EXPECT_TRUE(defaults.implicit.stop_at_max);
+  EXPECT_FALSE(defaults.implicit.extrapolate_from_accepted);
+  const CouplingSettings s = parse(R"({"scheme": "implicit", "transport": "tcp", "curve": false,
+      "implicit": {"acceleration": {"type": "aitken"}, "on_max_iterations": "warn",
+                   "extrapolation_base": "accepted_loads"}})");
+  EXPECT_EQ(s.scheme, SchemeKind::Implicit);
+  EXPECT_EQ(s.transport, Transport::Tcp);
+  EXPECT_EQ(s.implicit.acceleration.type, AccelerationType::Aitken);
+  EXPECT_FALSE(s.implicit.stop_at_max);
+  EXPECT_TRUE(s.implicit.extrapolate_from_accepted);
+  EXPECT_EQ(parse(R"({"implicit": {"acceleration": {"type": "constant"}}})").implicit.acceleration.type,
+            AccelerationType::Constant);
+  // The spellings back, as the handshake and the status report carry them.
+  EXPECT_STREQ(to_string(SchemeKind::Implicit), "implicit");
+  EXPECT_STREQ(to_string(Transport::Tcp), "tcp");
+  EXPECT_STREQ(to_string(AccelerationType::IqnIls), "iqn-ils");
+  EXPECT_EQ(scheme_kind_of("explicit"), SchemeKind::Explicit);
+  EXPECT_EQ(scheme_kind_of("Implicit"), std::nullopt);
+}
+
+TEST(CouplingSettings, AWrongChoiceNamesTheKeyAndTheAcceptedValues) {
+  try {
+    parse(R"({"implicit": {"acceleration": {"type": "broyden"}}})");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("coupling.implicit.acceleration.type"), std::string::npos) << what;
+    for (const char* accepted : {"constant", "aitken", "iqn-ils"})
+      EXPECT_NE(what.find(accepted), std::string::npos) << what;
+  }
+  EXPECT_EQ(error_path(R"({"scheme": "semi-implicit"})"), "coupling.scheme");
+  EXPECT_EQ(error_path(R"({"transport": "udp"})"), "coupling.transport");
+  EXPECT_EQ(error_path(R"({"implicit": {"on_max_iterations": "ignore"}})"), "coupling.implicit.on_max_iterations");
+  EXPECT_EQ(error_path(R"({"implicit": {"extrapolation_base": "loads"}})"), "coupling.implicit.extrapolation_base");
 }

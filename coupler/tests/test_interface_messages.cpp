@@ -52,3 +52,17 @@ TEST(InterfaceMessages, LoadsAndByeCarryDp) {
   EXPECT_EQ(bye.type, MessageType::Bye);
   EXPECT_EQ(loads_from_message(bye).dp, dp);
 }
+
+TEST(InterfaceMessages, DecisionTravelsAsItsWireSpelling) {
+  const std::vector<double> dp = {1.0, 2.0};
+  for (Decision d : {Decision::Continue, Decision::Converged}) {
+    proto::Message loads = loads_message(MessageType::Loads, 3, 0.3, 0.1, dp);
+    loads.version = 2;
+    loads.iteration = 1;
+    set_decision(loads, d);
+    EXPECT_EQ(loads.decision, d == Decision::Continue ? "CONTINUE" : "CONVERGED");
+    EXPECT_EQ(decision_of(through_the_wire(loads)), d);
+  }
+  EXPECT_EQ(decision_of(loads_message(MessageType::Loads, 3, 0.3, 0.1, dp)), Decision::None);
+  EXPECT_STREQ(to_string(Decision::None), "");
+}

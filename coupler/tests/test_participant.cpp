@@ -89,9 +89,9 @@ TEST(Participant, RestartStepMismatchIsRefused) {
     Participant fluid(options(Role::Fluid, ep));
     auto structure_side = std::async(std::launch::async, [&, structure_step = structure_step] {
       Participant s(options(Role::Structure, ep));
-      return code_of([&] { s.handshake(3, "explicit", structure_step); });
+      return code_of([&] { s.handshake(3, cosim::SchemeKind::Explicit, structure_step); });
     });
-    EXPECT_EQ(code_of([&, fluid_step = fluid_step] { fluid.handshake(0, "explicit", fluid_step); }),
+    EXPECT_EQ(code_of([&, fluid_step = fluid_step] { fluid.handshake(0, cosim::SchemeKind::Explicit, fluid_step); }),
               ErrorCode::RestartMismatch);
     EXPECT_EQ(structure_side.get(), ErrorCode::RestartMismatch);
   }
@@ -99,9 +99,9 @@ TEST(Participant, RestartStepMismatchIsRefused) {
   Participant fluid(options(Role::Fluid, ep));
   auto structure_side = std::async(std::launch::async, [&] {
     Participant s(options(Role::Structure, ep));
-    return s.handshake(3, "implicit", 75);
+    return s.handshake(3, cosim::SchemeKind::Implicit, 75);
   });
-  EXPECT_EQ(fluid.handshake(0, "implicit", 75), 3);
+  EXPECT_EQ(fluid.handshake(0, cosim::SchemeKind::Implicit, 75), 3);
   EXPECT_EQ(structure_side.get(), 3);
 }
 

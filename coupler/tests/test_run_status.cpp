@@ -10,7 +10,7 @@ TEST(RunStatus, CleanEndRoundTrip) {
   RunStatus s;
   s.role = "structure";
   s.program = "structure";
-  s.scheme = "implicit";
+  s.scheme = cosim::SchemeKind::Implicit;
   s.summary.steps = 75;
   s.summary.t_end = 0.15;
   s.summary.iterations = 244;

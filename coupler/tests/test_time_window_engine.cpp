@@ -170,10 +170,10 @@ TEST(TimeWindowEngine, ExplicitIsTheStaggeredRecurrence) {
 
 TEST(TimeWindowEngine, ImplicitConvergesToTheMonolithicStep) {
   CouplingSettings coupling;
-  coupling.scheme = "implicit";
+  coupling.scheme = cosim::SchemeKind::Implicit;
   coupling.implicit.relative_tolerance = 1e-12;
   coupling.implicit.absolute_tolerance = 1e-12;
-  coupling.implicit.acceleration.type = "aitken";
+  coupling.implicit.acceleration.type = cosim::AccelerationType::Aitken;
   const double dt = 0.05, c = kArea * kStiffness / kMass;  // c dt^2 = 0.067: Gauss-Seidel alone would converge slowly
   Coupled run = couple(coupling, test_support::run_settings(1.0, dt));
   ASSERT_EQ(run.fluid.steps, 20);
@@ -195,11 +195,11 @@ namespace {
 CouplingSettings implicit_settings(bool linear, double tolerance = 1e-13, double end_load_weight = 1.0) {
   CouplingSettings coupling;
   coupling.implicit.end_load_weight = end_load_weight;
-  coupling.scheme = "implicit";
+  coupling.scheme = cosim::SchemeKind::Implicit;
   coupling.implicit.relative_tolerance = tolerance;
   coupling.implicit.absolute_tolerance = tolerance;
   coupling.implicit.max_iterations = 200;
-  coupling.implicit.acceleration.type = "iqn-ils";
+  coupling.implicit.acceleration.type = cosim::AccelerationType::IqnIls;
   coupling.implicit.linear_loads = linear;
   return coupling;
 }

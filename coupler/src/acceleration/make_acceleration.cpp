@@ -4,11 +4,28 @@
 
 namespace cosim {
 
+const char* to_string(AccelerationType type) {
+  switch (type) {
+    case AccelerationType::Constant:
+      return "constant";
+    case AccelerationType::Aitken:
+      return "aitken";
+    case AccelerationType::IqnIls:
+      return "iqn-ils";
+  }
+  throw std::invalid_argument("unknown acceleration type");
+}
+
 std::unique_ptr<Acceleration> make_acceleration(const AccelerationSettings& s) {
-  if (s.type == "constant") return std::make_unique<ConstantRelaxation>(s.relaxation);
-  if (s.type == "aitken") return std::make_unique<Aitken>(s.relaxation);
-  if (s.type == "iqn-ils") return std::make_unique<IqnIls>(s.relaxation, s.reuse_steps, s.filter_epsilon);
-  throw std::invalid_argument("unknown acceleration '" + s.type + "'");
+  switch (s.type) {
+    case AccelerationType::Constant:
+      return std::make_unique<ConstantRelaxation>(s.relaxation);
+    case AccelerationType::Aitken:
+      return std::make_unique<Aitken>(s.relaxation);
+    case AccelerationType::IqnIls:
+      return std::make_unique<IqnIls>(s.relaxation, s.reuse_steps, s.filter_epsilon);
+  }
+  throw std::invalid_argument("unknown acceleration type");
 }
 
 }  // namespace cosim

@@ -22,8 +22,12 @@
 
 namespace cosim {
 
+// coupling.implicit.acceleration.type: "constant", "aitken" or "iqn-ils".
+enum class AccelerationType { Constant, Aitken, IqnIls };
+const char* to_string(AccelerationType type);  // the case-file spelling
+
 struct AccelerationSettings {
-  std::string type = "iqn-ils";  // "constant", "aitken" or "iqn-ils"
+  AccelerationType type = AccelerationType::IqnIls;
   double relaxation = 0.5;       // omega: constant; Aitken's and IQN-ILS's first iteration
   int reuse_steps = 8;           // iqn-ils: time steps whose columns are kept
   double filter_epsilon = 1e-8;  // iqn-ils: QR filter, drop a column when |R_ii| < eps |v_i|

@@ -5,9 +5,21 @@
 #include "cosim/common/config.hpp"
 #include "cosim/coupler/acceleration.hpp"
 
+#include <optional>
 #include <string>
 
 namespace cosim {
+
+// coupling.scheme: "explicit" (serial staggered) or "implicit" (sub-iterated).
+enum class SchemeKind { Explicit, Implicit };
+// coupling.transport: "ipc" or "tcp".
+enum class Transport { Ipc, Tcp };
+
+// The case-file (and, for the scheme, the HELLO/ACCEPT) spelling.
+const char* to_string(SchemeKind scheme);
+const char* to_string(Transport transport);
+// The scheme a HELLO names; nullopt for a name no scheme has.
+std::optional<SchemeKind> scheme_kind_of(const std::string& name);
 
 // coupling.implicit: sub-iterations within each time step.
 struct ImplicitSettings {
@@ -39,8 +51,8 @@ struct AddedMassSettings {
 };
 
 struct CouplingSettings {
-  std::string scheme = "explicit";  // coupling.scheme: "explicit" (serial staggered) or "implicit"
-  std::string transport = "ipc";    // coupling.transport: "ipc" or "tcp"
+  SchemeKind scheme = SchemeKind::Explicit;  // coupling.scheme
+  Transport transport = Transport::Ipc;      // coupling.transport
   std::string endpoint = "auto";    // coupling.endpoint: "auto" or a ZeroMQ endpoint
   std::string host = "127.0.0.1";   // coupling.host: address the fluid binds for tcp "auto"
   double timeout = 60.0;            // coupling.timeout_s [s]: longest wait for one message

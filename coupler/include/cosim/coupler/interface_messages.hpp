@@ -19,4 +19,11 @@ InterfaceState state_from_message(const proto::Message& m);
 proto::Message loads_message(proto::MessageType type, long step, double t, double dt, const std::vector<double>& dp);
 InterfaceLoads loads_from_message(const proto::Message& m);
 
+// The decision on the previous iteration that LOADS and BYE carry in implicit
+// coupling (PROTOCOL.md §13); on the wire "CONTINUE" / "CONVERGED", absent: None.
+enum class Decision { None, Continue, Converged };
+const char* to_string(Decision d);  // the wire spelling, "" for None
+Decision decision_of(const proto::Message& m);
+void set_decision(proto::Message& m, Decision d);
+
 }  // namespace cosim

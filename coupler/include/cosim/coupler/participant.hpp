@@ -9,6 +9,7 @@
 // reported to the peer with an ERROR message (send_error()).
 #pragma once
 
+#include "cosim/coupler/coupling_settings.hpp"
 #include "cosim/proto/codec.hpp"
 #include "cosim/proto/messages.hpp"
 
@@ -70,12 +71,12 @@ class Participant {
 
   // The structure offers its interface size; the fluid accepts any size >= 2.
   // Returns the agreed size; both sides then check every LOADS/STATE against it.
-  // `scheme` ("explicit" or "implicit") must match the peer's; it fixes the
+  // `scheme` must match the peer's; it fixes the
   // protocol version of the conversation (explicit: 1, implicit: 2).
   // `restart_step` (>= 0) is the checkpoint step a restarted run continues
   // from: the fluid refuses a structure that restarts from another step, or
   // starts anew (RESTART_MISMATCH); -1: a new run.
-  long handshake(long interface_size, const std::string& scheme = "explicit", long restart_step = -1);
+  long handshake(long interface_size, SchemeKind scheme = SchemeKind::Explicit, long restart_step = -1);
 
   // Sends `m` stamped with the conversation's version.
   void send(proto::Message m);

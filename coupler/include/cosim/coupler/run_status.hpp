@@ -8,6 +8,7 @@
 
 #include "cosim/coupler/adapters.hpp"
 #include "cosim/coupler/coupling_engine.hpp"
+#include "cosim/coupler/coupling_settings.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -26,7 +27,7 @@ struct RunStatus {
   std::string error_code, error_text;
   bool caused_by_peer = false;
   // outcome "done": the run.
-  std::string scheme;  // coupling.scheme
+  SchemeKind scheme = SchemeKind::Explicit;  // coupling.scheme
   EngineSummary summary;
   double wall_total = 0.0;  // [s] from the handshake to the end of the engine
   ProgressValues values;    // the adapter's final_values()
