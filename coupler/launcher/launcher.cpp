@@ -58,7 +58,7 @@ bool is_stopped(pid_t pid) {
 }
 
 // A participant that timed out waiting for its peer: the peer stopped answering.
-bool timed_out(const Child& c) { return c.report && c.report->error_code == "TIMEOUT"; }
+bool timed_out(const Child& c) { return c.report && c.report->error_code == proto::ErrorCode::Timeout; }
 
 // Of two failed participants, the one that caused the failure: one killed by a
 // signal not sent by the launcher, else one whose error was not caused by its

@@ -1,5 +1,7 @@
 #include "cosim/coupler/coupling_settings.hpp"
 
+#include "spellings.hpp"
+
 #include <arpa/inet.h>
 #include <netdb.h>
 #include <sys/socket.h>
@@ -14,21 +16,12 @@
 namespace cosim {
 namespace {
 
-// A case-file spelling and the value it stands for.
 template <class E>
-using Spellings = std::vector<std::pair<const char*, E>>;
+using Spellings = std::vector<Spelling<E>>;
 
-constexpr std::array<std::pair<const char*, SchemeKind>, 2> kSchemes{
+constexpr std::array<Spelling<SchemeKind>, 2> kSchemes{
     {{"explicit", SchemeKind::Explicit}, {"implicit", SchemeKind::Implicit}}};
-constexpr std::array<std::pair<const char*, Transport>, 2> kTransports{
-    {{"ipc", Transport::Ipc}, {"tcp", Transport::Tcp}}};
-
-template <class Table, class E>
-const char* spelling_of(const Table& table, E value) {
-  for (const auto& [name, v] : table)
-    if (v == value) return name;
-  return "?";
-}
+constexpr std::array<Spelling<Transport>, 2> kTransports{{{"ipc", Transport::Ipc}, {"tcp", Transport::Tcp}}};
 
 // The value of c[key], one of `table`'s spellings (fallback when absent); an
 // error naming the key and the accepted spellings otherwise (Config::string_or).
@@ -37,8 +30,7 @@ E choice(const Config& c, const std::string& key, E fallback, const Table& table
   std::vector<std::string> accepted;
   for (const auto& entry : table) accepted.emplace_back(entry.first);
   const std::string chosen = c.string_or(key, spelling_of(table, fallback), accepted);
-  for (const auto& [name, value] : table)
-    if (chosen == name) return value;
+  if (const std::optional<E> value = value_of(table, chosen)) return *value;
   throw c.error(key, "'" + chosen + "' has no value");  // unreachable: string_or checked it
 }
 
@@ -153,11 +145,7 @@ void parse_spin_wait(const Config& c, CouplingSettings& s) {
 const char* to_string(SchemeKind scheme) { return spelling_of(kSchemes, scheme); }
 const char* to_string(Transport transport) { return spelling_of(kTransports, transport); }
 
-std::optional<SchemeKind> scheme_kind_of(const std::string& name) {
-  for (const auto& [spelling, scheme] : kSchemes)
-    if (name == spelling) return scheme;
-  return std::nullopt;
-}
+std::optional<SchemeKind> scheme_kind_of(const std::string& name) { return value_of(kSchemes, name); }
 
 CouplingSettings CouplingSettings::parse(const Config& c, ParticipantAir& air) {
   CouplingSettings s;

@@ -1,5 +1,9 @@
 #include "cosim/coupler/interface_messages.hpp"
 
+#include "spellings.hpp"
+
+#include <array>
+
 namespace cosim {
 
 using proto::Message;
@@ -47,24 +51,15 @@ Message loads_message(MessageType type, long step, double t, double dt, const st
 
 InterfaceLoads loads_from_message(const Message& m) { return InterfaceLoads{m.array("dp")}; }
 
-const char* to_string(Decision d) {
-  switch (d) {
-    case Decision::Continue:
-      return "CONTINUE";
-    case Decision::Converged:
-      return "CONVERGED";
-    case Decision::None:
-      break;
-  }
-  return "";
-}
+namespace {
+constexpr std::array<Spelling<Decision>, 2> kDecisions{
+    {{"CONTINUE", Decision::Continue}, {"CONVERGED", Decision::Converged}}};
+}  // namespace
+
+const char* to_string(Decision d) { return spelling_of(kDecisions, d); }
 
 // The codec admits only the two spellings (proto/src/codec.cpp).
-Decision decision_of(const proto::Message& m) {
-  if (m.decision == to_string(Decision::Converged)) return Decision::Converged;
-  if (m.decision == to_string(Decision::Continue)) return Decision::Continue;
-  return Decision::None;
-}
+Decision decision_of(const proto::Message& m) { return value_of(kDecisions, m.decision).value_or(Decision::None); }
 
 void set_decision(proto::Message& m, Decision d) { m.decision = to_string(d); }
 

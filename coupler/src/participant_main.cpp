@@ -96,7 +96,7 @@ int participant_main(int argc, char** argv, const std::string& program, Role rol
   int status = 0;
   auto failed = [&](int exit_status, proto::ErrorCode code, const std::string& text, bool caused_by_peer) {
     status = exit_status;
-    report.error_code = proto::to_string(code);
+    report.error_code = code;
     report.error_text = text;
     report.caused_by_peer = caused_by_peer;
   };
@@ -174,7 +174,7 @@ int participant_main(int argc, char** argv, const std::string& program, Role rol
     failed(1, proto::ErrorCode::SolverFailure, e.what(), false);
   }
   report.exit_status = status;
-  report.outcome = status == 0 ? "done" : status == 130 ? "interrupted" : "failed";
+  report.outcome = status == 0 ? Outcome::Done : status == 130 ? Outcome::Interrupted : Outcome::Failed;
   progress.final_status(report.to_json());
   if (status != 0) log::error("records written so far are in " + args.out_dir + "/" + role_name + ".h5");
   return status;

@@ -1,9 +1,22 @@
 #include "cosim/coupler/run_status.hpp"
 
+#include "spellings.hpp"
+
+#include <array>
+
 #include <algorithm>
 #include <sstream>
 
 namespace cosim {
+
+namespace {
+constexpr std::array<Spelling<Outcome>, 3> kOutcomes{
+    {{"done", Outcome::Done}, {"failed", Outcome::Failed}, {"interrupted", Outcome::Interrupted}}};
+}  // namespace
+
+const char* to_string(Outcome outcome) { return spelling_of(kOutcomes, outcome, "failed"); }
+
+Outcome outcome_of(const std::string& spelling) { return value_of(kOutcomes, spelling).value_or(Outcome::Failed); }
 
 double RunStatus::wall_other() const { return std::max(0.0, wall_total - summary.wall_solver - summary.wall_coupling); }
 
@@ -19,9 +32,11 @@ std::string RunStatus::summary_line() const {
 }
 
 nlohmann::json RunStatus::to_json() const {
-  nlohmann::json s = {{"program", program}, {"outcome", outcome}, {"exit_status", exit_status}};
-  if (outcome != "done") {
-    s["error"] = {{"code", error_code}, {"text", error_text}, {"caused_by_peer", caused_by_peer}};
+  nlohmann::json s = {{"program", program}, {"outcome", to_string(outcome)}, {"exit_status", exit_status}};
+  if (outcome != Outcome::Done) {
+    s["error"] = {{"code", error_code ? proto::to_string(*error_code) : ""},
+                  {"text", error_text},
+                  {"caused_by_peer", caused_by_peer}};
   } else {
     s["scheme"] = to_string(scheme);
     s["steps"] = summary.steps;
@@ -42,10 +57,11 @@ std::optional<RunStatus> RunStatus::from_json(const nlohmann::json& message) {
   RunStatus r;
   r.role = message.value("role", "");
   r.program = s.value("program", "");
-  r.outcome = s.value("outcome", "failed");
+  r.outcome = outcome_of(s.value("outcome", to_string(Outcome::Failed)));
   r.exit_status = s.value("exit_status", 1);
   if (s.contains("error") && s["error"].is_object()) {
-    r.error_code = s["error"].value("code", "");
+    proto::ErrorCode code{};
+    if (proto::parse_error_code(s["error"].value("code", ""), code)) r.error_code = code;
     r.error_text = s["error"].value("text", "");
     r.caused_by_peer = s["error"].value("caused_by_peer", false);
   }

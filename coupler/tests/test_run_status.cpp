@@ -21,7 +21,7 @@ TEST(RunStatus, CleanEndRoundTrip) {
   std::optional<RunStatus> back = RunStatus::from_json(nlohmann::json::parse(s.to_json().dump()));
   ASSERT_TRUE(back);
   EXPECT_EQ(back->role, "structure");
-  EXPECT_EQ(back->outcome, "done");
+  EXPECT_EQ(back->outcome, Outcome::Done);
   EXPECT_EQ(back->summary.steps, 75);
   EXPECT_EQ(back->summary.iterations, 244);
   EXPECT_DOUBLE_EQ(back->wall_other(), 0.25);  // 5 - 1.5 - 3.25
@@ -34,16 +34,17 @@ TEST(RunStatus, CleanEndRoundTrip) {
 TEST(RunStatus, FailureCarriesTheCodeAndWhetherThePeerCausedIt) {
   RunStatus s;
   s.role = "fluid";
-  s.outcome = "failed";
+  s.outcome = Outcome::Failed;
   s.exit_status = 1;
-  s.error_code = "PEER_LOST";
+  s.error_code = proto::ErrorCode::PeerLost;
   s.error_text = "structure closed the connection";
   s.caused_by_peer = true;
   std::optional<RunStatus> back = RunStatus::from_json(s.to_json());
   ASSERT_TRUE(back);
-  EXPECT_EQ(back->outcome, "failed");
+  EXPECT_EQ(back->outcome, Outcome::Failed);
   EXPECT_EQ(back->exit_status, 1);
-  EXPECT_EQ(back->error_code, "PEER_LOST");
+  EXPECT_EQ(back->error_code, proto::ErrorCode::PeerLost);
+  EXPECT_EQ(s.to_json()["status"]["error"]["code"], "PEER_LOST");
   EXPECT_TRUE(back->caused_by_peer);
 }
 
@@ -51,4 +52,16 @@ TEST(RunStatus, ProgressReportIsNotAStatus) {
   nlohmann::json report = {{"role", "fluid"}, {"step", 3}, {"t", 0.003}, {"values", {{"force", 1.0}}}};
   EXPECT_FALSE(RunStatus::from_json(report));
   EXPECT_FALSE(RunStatus::from_json(nlohmann::json::array()));
+}
+
+TEST(RunStatus, OutcomeTravelsAsItsSpelling) {
+  RunStatus s;
+  s.outcome = Outcome::Interrupted;
+  EXPECT_EQ(s.to_json()["status"]["outcome"], "interrupted");
+  EXPECT_EQ(RunStatus::from_json(s.to_json())->outcome, Outcome::Interrupted);
+  EXPECT_EQ(outcome_of("done"), Outcome::Done);
+  EXPECT_EQ(outcome_of("crashed"), Outcome::Failed);
+  nlohmann::json no_outcome = s.to_json();
+  no_outcome["status"].erase("outcome");
+  EXPECT_EQ(RunStatus::from_json(no_outcome)->outcome, Outcome::Failed);
 }

@@ -1,19 +1,16 @@
+#include "../spellings.hpp"
 #include "acceleration_methods.hpp"
 
+#include <array>
 #include <stdexcept>
 
 namespace cosim {
 
 const char* to_string(AccelerationType type) {
-  switch (type) {
-    case AccelerationType::Constant:
-      return "constant";
-    case AccelerationType::Aitken:
-      return "aitken";
-    case AccelerationType::IqnIls:
-      return "iqn-ils";
-  }
-  throw std::invalid_argument("unknown acceleration type");
+  constexpr std::array<Spelling<AccelerationType>, 3> kTypes{{{"constant", AccelerationType::Constant},
+                                                              {"aitken", AccelerationType::Aitken},
+                                                              {"iqn-ils", AccelerationType::IqnIls}}};
+  return spelling_of(kTypes, type, "?");
 }
 
 std::unique_ptr<Acceleration> make_acceleration(const AccelerationSettings& s) {

@@ -9,6 +9,7 @@
 #include "cosim/coupler/adapters.hpp"
 #include "cosim/coupler/coupling_engine.hpp"
 #include "cosim/coupler/coupling_settings.hpp"
+#include "cosim/proto/messages.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -17,16 +18,25 @@
 
 namespace cosim {
 
+// How a participant's run ended; in the status message "done", "failed" or
+// "interrupted".
+enum class Outcome { Done, Failed, Interrupted };
+const char* to_string(Outcome outcome);
+Outcome outcome_of(const std::string& spelling);  // "failed" for any but the three
+
 struct RunStatus {
   std::string role;              // "fluid" or "structure"
   std::string program;           // the participant's program name
-  std::string outcome = "done";  // "done", "failed" or "interrupted"
+  Outcome outcome = Outcome::Done;
   int exit_status = 0;           // PROTOCOL.md §10
-  // outcome != "done": the error code (PROTOCOL.md §8), its text, and whether
+  // outcome not Done: the error code (PROTOCOL.md §8), its text, and whether
   // it is the consequence of the peer's failure (its ERROR, or its loss).
-  std::string error_code, error_text;
+  // The code travels as its PROTOCOL.md spelling; none: "" (a code this
+  // build does not know reads as none).
+  std::optional<proto::ErrorCode> error_code;
+  std::string error_text;
   bool caused_by_peer = false;
-  // outcome "done": the run.
+  // outcome Done: the run.
   SchemeKind scheme = SchemeKind::Explicit;  // coupling.scheme
   EngineSummary summary;
   double wall_total = 0.0;  // [s] from the handshake to the end of the engine
