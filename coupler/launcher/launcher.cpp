@@ -208,7 +208,7 @@ CaseSummary validate_case(const Config& root) {
   c.run = RunSettings::parse(root.section("run"));
   ParticipantAir air(CaseAir::parse(root));  // checked here too, so that its errors come first
   c.coupling = CouplingSettings::parse(root.optional_section("coupling"), air);
-  if (c.coupling.transport == Transport::Tcp && c.coupling.endpoint == "auto") {
+  if (c.coupling.transport == Transport::Tcp && !c.coupling.endpoint) {
     try {
       (void)free_tcp_port(c.coupling.host);
     } catch (const std::exception&) {
@@ -299,11 +299,10 @@ std::string checkpoint_to_continue(const std::string& run_dir, const Config& roo
 }
 
 int launch(const CaseSummary& c, const LaunchOptions& o) {
-  std::string endpoint = c.coupling.endpoint;
-  if (endpoint == "auto")
-    endpoint = c.coupling.transport == Transport::Ipc
-                   ? "ipc://" + o.scratch_dir + "/coupling"
-                   : "tcp://" + c.coupling.host + ":" + std::to_string(free_tcp_port(c.coupling.host));
+  const std::string endpoint = c.coupling.endpoint ? *c.coupling.endpoint
+                               : c.coupling.transport == Transport::Ipc
+                                   ? "ipc://" + o.scratch_dir + "/coupling"
+                                   : "tcp://" + c.coupling.host + ":" + std::to_string(free_tcp_port(c.coupling.host));
   const std::string progress_endpoint = "ipc://" + o.scratch_dir + "/progress";
   zmq::context_t context(1);
   zmq::socket_t progress(context, zmq::socket_type::pull);

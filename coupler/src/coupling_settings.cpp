@@ -152,11 +152,14 @@ CouplingSettings CouplingSettings::parse(const Config& c, ParticipantAir& air) {
   s.scheme = choice(c, "scheme", s.scheme, kSchemes);
   s.transport = choice(c, "transport", s.transport, kTransports);
   const std::string transport = to_string(s.transport);
-  s.endpoint = c.string_or("endpoint", s.endpoint);
-  if (s.endpoint != "auto" && s.endpoint.rfind(transport + "://", 0) != 0)
-    throw c.error("endpoint", "'" + s.endpoint + "' does not match coupling.transport '" + transport +
-                                  "' (expected auto or " + transport + "://...)");
-  if (s.endpoint != "auto") check_endpoint(c, s.endpoint, s.transport);
+  const std::string endpoint = c.string_or("endpoint", "auto");
+  if (endpoint != "auto") {
+    if (endpoint.rfind(transport + "://", 0) != 0)
+      throw c.error("endpoint", "'" + endpoint + "' does not match coupling.transport '" + transport +
+                                    "' (expected auto or " + transport + "://...)");
+    check_endpoint(c, endpoint, s.transport);
+    s.endpoint = endpoint;
+  }
   s.host = c.string_or("host", s.host);
   if (!is_ipv4_address(s.host))
     throw c.error("host", "'" + s.host + "' is not an IPv4 address of this machine (such as 127.0.0.1)");

@@ -140,3 +140,10 @@ TEST(CouplingSettings, AWrongChoiceNamesTheKeyAndTheAcceptedValues) {
   EXPECT_EQ(error_path(R"({"implicit": {"on_max_iterations": "ignore"}})"), "coupling.implicit.on_max_iterations");
   EXPECT_EQ(error_path(R"({"implicit": {"extrapolation_base": "loads"}})"), "coupling.implicit.extrapolation_base");
 }
+
+TEST(CouplingSettings, AutoEndpointIsNone) {
+  EXPECT_EQ(parse("{}").endpoint, std::nullopt);
+  EXPECT_EQ(parse(R"({"endpoint": "auto"})").endpoint, std::nullopt);
+  EXPECT_EQ(parse(R"({"endpoint": "ipc:///tmp/cosim-test"})").endpoint, "ipc:///tmp/cosim-test");
+  EXPECT_EQ(error_path(R"({"endpoint": "tcp://127.0.0.1:5555"})"), "coupling.endpoint");
+}

@@ -53,7 +53,8 @@ struct AddedMassSettings {
 struct CouplingSettings {
   SchemeKind scheme = SchemeKind::Explicit;  // coupling.scheme
   Transport transport = Transport::Ipc;      // coupling.transport
-  std::string endpoint = "auto";    // coupling.endpoint: "auto" or a ZeroMQ endpoint
+  // coupling.endpoint: a ZeroMQ endpoint, or "auto" (none here: the launcher chooses one)
+  std::optional<std::string> endpoint;
   std::string host = "127.0.0.1";   // coupling.host: address the fluid binds for tcp "auto"
   double timeout = 60.0;            // coupling.timeout_s [s]: longest wait for one message
   double handshake_timeout = 30.0;  // coupling.handshake_timeout_s [s]
