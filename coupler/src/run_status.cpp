@@ -1,9 +1,22 @@
 #include "cosim/coupler/run_status.hpp"
 
+#include "spellings.hpp"
+
+#include <array>
+
 #include <algorithm>
 #include <sstream>
 
 namespace cosim {
+
+namespace {
+constexpr std::array<Spelling<Outcome>, 3> kOutcomes{
+    {{"done", Outcome::Done}, {"failed", Outcome::Failed}, {"interrupted", Outcome::Interrupted}}};
+}  // namespace
+
+const char* to_string(Outcome outcome) { return spelling_of(kOutcomes, outcome, "failed"); }
+
+Outcome outcome_of(const std::string& spelling) { return value_of(kOutcomes, spelling).value_or(Outcome::Failed); }
 
 double RunStatus::wall_other() const { return std::max(0.0, wall_total - summary.wall_solver - summary.wall_coupling); }
 
@@ -11,7 +24,7 @@ std::string RunStatus::summary_line() const {
   std::ostringstream line;
   line << summary.steps << " steps to t = " << summary.t_end << " s; wall time in solver " << summary.wall_solver
        << " s, in coupling " << summary.wall_coupling << " s";
-  if (scheme == "implicit" && summary.steps > 0)
+  if (scheme == SchemeKind::Implicit && summary.steps > 0)
     line << "; " << summary.iterations << " coupling iterations (" << double(summary.iterations) / double(summary.steps)
          << " per step)";
   line << "; other " << wall_other() << " s of " << wall_total << " s";
@@ -19,11 +32,13 @@ std::string RunStatus::summary_line() const {
 }
 
 nlohmann::json RunStatus::to_json() const {
-  nlohmann::json s = {{"program", program}, {"outcome", outcome}, {"exit_status", exit_status}};
-  if (outcome != "done") {
-    s["error"] = {{"code", error_code}, {"text", error_text}, {"caused_by_peer", caused_by_peer}};
+  nlohmann::json s = {{"program", program}, {"outcome", to_string(outcome)}, {"exit_status", exit_status}};
+  if (outcome != Outcome::Done) {
+    s["error"] = {{"code", error_code ? proto::to_string(*error_code) : ""},
+                  {"text", error_text},
+                  {"caused_by_peer", caused_by_peer}};
   } else {
-    s["scheme"] = scheme;
+    s["scheme"] = to_string(scheme);
     s["steps"] = summary.steps;
     s["t_end"] = summary.t_end;
     s["iterations"] = summary.iterations;
@@ -42,14 +57,15 @@ std::optional<RunStatus> RunStatus::from_json(const nlohmann::json& message) {
   RunStatus r;
   r.role = message.value("role", "");
   r.program = s.value("program", "");
-  r.outcome = s.value("outcome", "failed");
+  r.outcome = outcome_of(s.value("outcome", to_string(Outcome::Failed)));
   r.exit_status = s.value("exit_status", 1);
   if (s.contains("error") && s["error"].is_object()) {
-    r.error_code = s["error"].value("code", "");
+    proto::ErrorCode code{};
+    if (proto::parse_error_code(s["error"].value("code", ""), code)) r.error_code = code;
     r.error_text = s["error"].value("text", "");
     r.caused_by_peer = s["error"].value("caused_by_peer", false);
   }
-  r.scheme = s.value("scheme", "");
+  r.scheme = scheme_kind_of(s.value("scheme", "")).value_or(SchemeKind::Explicit);
   r.summary.steps = s.value("steps", 0L);
   r.summary.t_end = s.value("t_end", 0.0);
   r.summary.iterations = s.value("iterations", 0L);
